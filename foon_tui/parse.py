@@ -1,0 +1,550 @@
+"""Read FOON text, in either dialect, into a :class:`~foon_tui.model.Subgraph`.
+
+The parser never raises on bad input: it returns what it could read plus
+diagnostics with exact line and column. It also returns the line of every node
+(:class:`UnitLines`), so checks that run later on the models can point at the
+right place.
+
+Dialects (see README): *indexed* lines carry ids (``O12``, ``S3``, ``M7``), a
+motion flag and times; *un-indexed* lines do not (``O``, ``S``, ``M``). Both
+separate units with ``//``.
+"""
+
+from __future__ import annotations
+
+import gc
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .diagnostics import Diagnostic
+from .model import (
+    FunctionalUnit,
+    Header,
+    Motion,
+    ObjectNode,
+    Provenance,
+    State,
+    Subgraph,
+    TimePoint,
+    TimeSpan,
+)
+from .times import Reading, infer_reading, is_assumed, parse_time
+
+_HEADER = re.compile(r"^#\s*([A-Za-z][\w -]*?)\s*:\s*(.*?)\s*$")
+_ANGLE = re.compile(r"<([^<>]*)>")
+PROVENANCE_KEY = "provenance"
+
+
+@dataclass(slots=True)
+class ObjectLines:
+    line: int
+    state_lines: list[int] = field(default_factory=list)
+
+
+@dataclass(slots=True)
+class UnitLines:
+    """Line numbers (1-based) of one unit's nodes, in file order."""
+
+    start: int
+    inputs: list[ObjectLines] = field(default_factory=list)
+    motion: int | None = None
+    outputs: list[ObjectLines] = field(default_factory=list)
+    end: int = 0
+
+
+@dataclass
+class ParseResult:
+    path: str
+    subgraph: Subgraph
+    diagnostics: list[Diagnostic]
+    unit_spans: list[tuple[int, int]]  # (first, last) line of each unit, parallel to units
+    text_lines: list[str]  # the file's lines without line endings
+    _lines: list[UnitLines] | None = None
+
+    @property
+    def lines(self) -> list[UnitLines]:
+        """Line numbers of every node, worked out on demand (loading skips this)."""
+        if self._lines is None:
+            self._lines = [_node_lines(self.text_lines, a, b) for a, b in self.unit_spans]
+        return self._lines
+
+    @property
+    def ok(self) -> bool:
+        return not any(d.is_error for d in self.diagnostics)
+
+    def col_of(self, line: int, needle: str, field_index: int | None = None) -> int:
+        """1-based column of a tab field (or of ``needle``) on ``line``, for diagnostics."""
+        if not 1 <= line <= len(self.text_lines):
+            return 1
+        text = self.text_lines[line - 1]
+        if field_index is not None:
+            parts = text.split("\t")
+            if field_index < len(parts):
+                return sum(len(p) + 1 for p in parts[:field_index]) + 1
+        pos = text.find(needle) if needle else -1
+        return pos + 1 if pos >= 0 else 1
+
+
+def _is_node_line(head: str) -> bool:
+    return head[:1] in ("O", "S", "M") and (len(head) == 1 or head[1:].isdigit())
+
+
+def _node_lines(text_lines: list[str], first: int, last: int) -> UnitLines:
+    """Mirror of the parser's unit assembly, recording only line numbers."""
+    ul = UnitLines(start=first, end=last)
+    current: ObjectLines | None = None
+    for ln in range(first, last + 1):
+        head = text_lines[ln - 1].split("\t", 1)[0]
+        if not _is_node_line(head):
+            continue
+        kind = head[0]
+        if kind == "M":
+            if ul.motion is None:
+                ul.motion = ln
+            current = None
+        elif kind == "O":
+            current = ObjectLines(ln)
+            (ul.outputs if ul.motion is not None else ul.inputs).append(current)
+        elif current is not None:
+            current.state_lines.append(ln)
+    return ul
+
+
+def read_file(path: str | Path, display: str | None = None) -> ParseResult:
+    """Parse a file; IO problems become a FOON100 diagnostic, never an exception."""
+    shown = display or str(path)
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        diag = Diagnostic(
+            path=shown, line=1, col=1, code="FOON100", message=f"cannot read file: {reason.lower()}"
+        )
+        return ParseResult(shown, Subgraph(), [diag], [], [])
+    if str(path).endswith(".json"):
+        return _parse_json(data, shown)
+    return parse_bytes(data, shown)
+
+
+def _parse_json(data: bytes, path: str) -> ParseResult:
+    from .jsonform import from_json
+
+    sub, diags = from_json(data.decode("utf-8", errors="replace"), path)
+    if sub is None:
+        return ParseResult(path, Subgraph(), diags, [], [])
+    units = tuple(
+        u if u.provenance else u.model_copy(update={"provenance": (Provenance(file=path),)})
+        for u in sub.units
+    )
+    sub = sub.model_copy(update={"units": units})
+    return ParseResult(path, sub, diags, [(0, 0)] * len(units), [])
+
+
+def parse_bytes(data: bytes, path: str = "<bytes>") -> ParseResult:
+    if b"\x00" in data:
+        line = data[: data.index(b"\x00")].count(b"\n") + 1
+        diag = Diagnostic(
+            path=path,
+            line=line,
+            col=1,
+            code="FOON112",
+            message="file contains NUL bytes and looks binary; a FOON file is plain text",
+        )
+        return ParseResult(path, Subgraph(), [diag], [], [])
+    diags: list[Diagnostic] = []
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[: exc.start]
+        line = before.count(b"\n") + 1
+        col = exc.start - (before.rfind(b"\n") + 1) + 1
+        diags.append(
+            Diagnostic(
+                path=path,
+                line=line,
+                col=col,
+                code="FOON111",
+                message=f"byte 0x{data[exc.start]:02x} is not valid UTF-8; "
+                "re-save the file as UTF-8",
+            )
+        )
+        text = data.decode("utf-8", errors="replace")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    result = parse_text(text, path)
+    result.diagnostics[:0] = diags
+    return result
+
+
+def parse_text(text: str, path: str = "<string>") -> ParseResult:
+    # Parsing allocates many small objects and no cycles: the cyclic GC would only
+    # rescan them again and again (it doubles the time on the universal FOON).
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _Parser(text, path).run()
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+class _Parser:
+    def __init__(self, text: str, path: str) -> None:
+        self.path = path
+        self.newline = "\r\n" if "\r\n" in text else "\n"
+        self.final_newline = text.endswith("\n")
+        body = text[:-1] if self.final_newline else text
+        self.lines = [ln[:-1] if ln.endswith("\r") else ln for ln in body.split("\n")]
+        if text == "":
+            self.lines = []
+        self.diags: list[Diagnostic] = []
+        self.headers: list[Header] = []
+        self.layout: list[str] = []
+        self.units: list[FunctionalUnit] = []
+        self.unit_spans: list[tuple[int, int]] = []
+        self.dialect: str | None = None
+        self.source: str | None = None
+        self.pending_prov: list[Provenance] = []
+        self.saw_prov = False
+        self._reading: Reading | None = None  # worked out on the first time field
+        self._state_cache: dict[str, State] = {}
+        self._object_cache: dict[tuple[str, ...], ObjectNode] = {}
+        self._motion_cache: dict[str, Motion] = {}
+        self._reset_unit()
+
+    @property
+    def reading(self) -> Reading:
+        if self._reading is None:
+            self._reading = infer_reading(self._time_texts())
+        return self._reading
+
+    def _time_texts(self) -> list[str]:
+        out: list[str] = []
+        for ln in self.lines:
+            if ln.startswith("M"):
+                for f in ln.split("\t")[2:]:
+                    out.extend(re.split(r"[<>,\-\s]+", f))
+        return out
+
+    # --- unit assembly -------------------------------------------------
+    def _reset_unit(self) -> None:
+        self.open = False
+        self.inputs: list[ObjectNode] = []
+        self.outputs: list[ObjectNode] = []
+        self.motion: Motion | None = None
+        self.start_line = 0
+        self.motion_line = 0
+        # (line, raw, fields, id) of the O line and S lines of the object being read
+        self.obj_block: list[tuple[int, str, list[str], int | None]] = []
+
+    def _error(self, line: int, col: int, code: str, message: str) -> None:
+        self.diags.append(Diagnostic(path=self.path, line=line, col=col, code=code, message=message))
+
+    def _flush_object(self) -> None:
+        block = self.obj_block
+        if not block:
+            return
+        self.obj_block = []
+        key = tuple(raw for _, raw, _, _ in block)
+        obj = self._object_cache.get(key)
+        if obj is None:
+            n_before = len(self.diags)
+            ln, raw, fields, ident = block[0]
+            states = []
+            for s_ln, s_raw, s_fields, s_ident in block[1:]:
+                state = self._state_cache.get(s_raw)
+                if state is None:
+                    n_state = len(self.diags)
+                    state = self._make_state(s_ln, s_raw, s_fields, s_ident)
+                    if len(self.diags) == n_state:
+                        self._state_cache[s_raw] = state
+                states.append(state)
+            obj = self._make_object(ln, raw, fields, ident, tuple(states))
+            if len(self.diags) == n_before:  # only clean blocks are shared: a hit skips checks
+                self._object_cache[key] = obj
+        (self.outputs if self.motion is not None else self.inputs).append(obj)
+
+    def _close_unit(self, end_line: int) -> None:
+        if not self.open:
+            return
+        self._flush_object()
+        prov = tuple(self.pending_prov) or (
+            Provenance(file=self.path, line=self.start_line, source=self.source),
+        )
+        self.units.append(
+            FunctionalUnit(
+                inputs=tuple(self.inputs),
+                motion=self.motion,
+                outputs=tuple(self.outputs),
+                provenance=prov,
+            )
+        )
+        self.unit_spans.append((self.start_line, end_line))
+        self.pending_prov = []
+        self._reset_unit()
+
+    def _open_unit(self, ln: int) -> None:
+        if not self.open:
+            self.open = True
+            self.start_line = ln
+            self.layout.append("U")
+
+    # --- main loop -------------------------------------------------------
+    def run(self) -> ParseResult:
+        state_line, motion_line = self._state_line, self._motion_line
+        for ln, raw in enumerate(self.lines, start=1):
+            fields = raw.split("\t")
+            head = fields[0]
+            kind = head[:1]
+            if (kind == "S" or kind == "O" or kind == "M") and (len(head) == 1 or head[1:].isdigit()):
+                ident = int(head[1:]) if len(head) > 1 else None
+                if self.dialect is None:
+                    self.dialect = "indexed" if ident is not None else "unindexed"
+                if not self.open:
+                    self._open_unit(ln)
+                if kind == "S":
+                    if self.obj_block:
+                        self.obj_block.append((ln, raw, fields, ident))
+                    else:
+                        state_line(ln, raw, fields, ident)
+                elif kind == "O":
+                    if self.obj_block:
+                        self._flush_object()
+                    self.obj_block = [(ln, raw, fields, ident)]
+                else:
+                    motion_line(ln, raw, fields, ident)
+                continue
+            stripped = raw.strip()
+            if stripped == "//":
+                self._close_unit(ln - 1)
+                self.layout.append(raw)
+            elif not stripped:
+                if not self.open:
+                    self.layout.append(raw)
+            elif stripped.startswith("#"):
+                self._comment_line(ln, raw)
+            else:
+                self._bad_kind(ln, raw, head.strip())
+        self._close_unit(len(self.lines))
+        sub = Subgraph.model_construct(
+            dialect=self.dialect or "indexed",
+            headers=tuple(self.headers),
+            units=tuple(self.units),
+            layout=tuple(self.layout),
+            newline=self.newline,
+            final_newline=self.final_newline,
+            provenance_comments=self.saw_prov,
+        )
+        return ParseResult(self.path, sub, self.diags, self.unit_spans, self.lines)
+
+    def _bad_kind(self, ln: int, raw: str, head: str) -> None:
+        if head[:1] in ("O", "S", "M") and len(head) > 1:
+            self._open_unit(ln)
+            self._error(
+                ln, 2, "FOON103", f"id '{head[1:]}' of this {head[0]} line is not a number "
+                f"(write {head[0]}<digits>, e.g. {head[0]}12, or {head[0]} alone without ids)"
+            )
+            return
+        shown = raw if len(raw) <= 30 else raw[:27] + "..."
+        self._error(
+            ln,
+            1,
+            "FOON101",
+            f"unknown line '{shown}' (lines start with O, S, M, // or #; fields are tab-separated)",
+        )
+
+    def _comment_line(self, ln: int, raw: str) -> None:
+        m = _HEADER.match(raw.strip())
+        key, value = (m.group(1), m.group(2)) if m else (None, None)
+        if key and key.lower() == PROVENANCE_KEY:
+            self.saw_prov = True
+            self.pending_prov.append(_parse_provenance(value or ""))
+            return
+        if key and key.lower() == "source" and self.source is None:
+            self.source = value
+        # A comment inside a unit is written back after it: its text is kept, its place is not.
+        self.headers.append(Header(text=raw, key=key, value=value))
+        self.layout.append("#")
+
+    # --- line kinds ----------------------------------------------------------
+    def _object_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
+        self._flush_object()
+        self.obj_block = [(ln, raw, fields, ident)]
+
+    def _make_object(
+        self, ln: int, raw: str, fields: list[str], ident: int | None, states: tuple[State, ...]
+    ) -> ObjectNode:
+        label = fields[1].strip() if len(fields) > 1 else ""
+        if not label:
+            self._error(ln, len(fields[0]) + 1, "FOON102", "object line has no label "
+                        "(expected O<id><TAB>label<TAB>0|1)")
+            label = "?"
+        flag: bool | None = None
+        category: str | None = None
+        marked = False
+        rest = [f.strip() for f in fields[2:]]
+        while rest and rest[-1] == "":
+            rest.pop()
+        if rest:
+            f = rest[0]
+            if f in ("0", "1"):
+                flag = f == "1"
+            else:
+                col = len(fields[0]) + len(fields[1]) + 3
+                self._error(ln, col, "FOON104", f"motion flag '{f}' must be 0 (not moved) or 1 (moved)")
+                flag = f.strip("0") == "1" if f.isdigit() else None
+            extra = rest[1:]
+            if extra and extra[-1] == "!":
+                marked = True
+                extra = extra[:-1]
+            if extra:
+                category = "\t".join(extra)
+        elif ident is not None:
+            self._error(ln, len(raw) + 1, "FOON104",
+                        "object line has no motion flag (add <TAB>0 or <TAB>1)")
+        return ObjectNode(
+            label=label, id=ident, motion_flag=flag, category=category, marked=marked,
+            states=states, raw=raw,
+        )
+
+    def _state_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
+        if not self.obj_block:
+            self._error(ln, 1, "FOON105", "state line comes before any object line; "
+                        "move it under the O line it describes")
+            return
+        self.obj_block.append((ln, raw, fields, ident))
+
+    def _make_state(self, ln: int, raw: str, fields: list[str], ident: int | None) -> State:
+        label = fields[1].strip() if len(fields) > 1 else ""
+        if not label:
+            self._error(ln, len(fields[0]) + 1, "FOON102", "state line has no label "
+                        "(expected S<id><TAB>state[<TAB>[object] or {ingredients}])")
+            label = "?"
+        extra = [f for f in fields[2:] if f.strip()]
+        related = ingredients = None
+        if extra:
+            col = len(fields[0]) + len(fields[1]) + 3
+            text = "\t".join(extra).strip()
+            if len(extra) > 1:
+                self._error(ln, col, "FOON110", "state line has more than one list field; "
+                            "put all items in one [..] or {..}")
+            items = self._list_items(ln, col, text)
+            if text.startswith("{"):
+                ingredients = items
+            else:
+                related = items
+        return State(label=label, id=ident, related=related, ingredients=ingredients, raw=raw)
+
+    def _list_items(self, ln: int, col: int, text: str) -> tuple[str, ...]:
+        """Items of ``[..]`` or ``{..}``; a broken list still yields what it names."""
+        opener = text[0]
+        if opener not in "[{":
+            self._error(ln, col, "FOON110", f"'{text}' should be an object in brackets, e.g. [bowl], "
+                        "or ingredients in braces, e.g. {salt,pepper}")
+            return (text,)
+        closer = "]" if opener == "[" else "}"
+        if not text.endswith(closer):
+            self._error(ln, col, "FOON106", f"'{opener}' is never closed; end the list with '{closer}'")
+            inner = text[1:]
+        else:
+            inner = text[1:-1]
+        if not inner.strip():
+            self._error(ln, col, "FOON107", f"empty '{opener}{closer}'; name at least one item "
+                        "or drop the list")
+            return ()
+        items = [i.strip() for i in inner.split(",")]
+        if any(not i for i in items):
+            what = "trailing comma" if not items[-1] else "empty item"
+            self._error(ln, col, "FOON108", f"{what} in '{text}'; remove the extra comma")
+            items = [i for i in items if i]
+        seen: set[str] = set()
+        # Ingredients are a multiset (sugar added twice is two additions); related objects are not.
+        for i in items if opener == "[" else ():
+            if i in seen:
+                self._error(ln, col, "FOON109", f"'{i}' is listed twice in '{text}'")
+            seen.add(i)
+        return tuple(items)
+
+    def _motion_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
+        self._flush_object()
+        if self.motion is not None:
+            self._error(ln, 1, "FOON204", f"second motion in one unit (the first is on line "
+                        f"{self.motion_line}); end the unit with // before this line")
+            return
+        self.motion_line = ln
+        cached = self._motion_cache.get(raw)
+        if cached is not None:
+            self.motion = cached
+            return
+        n_before = len(self.diags)
+        label = fields[1].strip() if len(fields) > 1 else ""
+        composite = label.endswith("*")
+        if composite:
+            label = label[:-1].rstrip()
+        if not label:
+            self._error(ln, len(fields[0]) + 1, "FOON102", "motion line has no label "
+                        "(expected M<id><TAB>motion<TAB>start<TAB>end)")
+            label = "?"
+        spans, form = self._spans(ln, fields)
+        self.motion = Motion(
+            label=label, id=ident, composite=composite, spans=spans, time_form=form, raw=raw
+        )
+        if len(self.diags) == n_before:
+            self._motion_cache[raw] = self.motion
+
+    def _spans(self, ln: int, fields: list[str]) -> tuple[tuple[TimeSpan, ...], str]:
+        rest = [f for f in fields[2:] if f.strip()]
+        base = len(fields[0]) + len(fields[1]) + 2
+        if not rest:
+            return (), "none"
+        first = rest[0].strip()
+        if first.startswith("<"):
+            text = "\t".join(rest)
+            groups = _ANGLE.findall(text)
+            if not groups or text.count("<") != len(groups):
+                self._error(ln, base + 1, "FOON401", f"malformed time '{text.strip()}' "
+                            "(expected <start,end>, e.g. <0:05,0:09>)")
+                return (), "angle"
+            spans = []
+            for g in groups:
+                sep = "," if "," in g else "-"
+                a, _, b = g.partition(sep)
+                col = base + 1 + text.find(g)
+                spans.append(TimeSpan(start=self._point(ln, col, a), end=self._point(ln, col, b),
+                                      separator=sep))
+            return tuple(spans), "angle"
+        if len(rest) == 1 and is_assumed(first):
+            p = self._point(ln, base + 1, first)
+            return (TimeSpan(start=p, end=p),), "assumed"
+        if len(rest) != 2:
+            self._error(ln, base + 1, "FOON110", f"motion line has {len(rest)} time fields; "
+                        "expected <TAB>start<TAB>end, e.g. 1:05<TAB>1:09")
+            return (), "none"
+        col_b = base + len(fields[2]) + 2
+        start = self._point(ln, base + 1, fields[2])
+        end = self._point(ln, col_b, fields[3] if len(fields) > 3 else rest[1])
+        return (TimeSpan(start=start, end=end),), "columns"
+
+    def _point(self, ln: int, col: int, text: str) -> TimePoint:
+        parsed = parse_time(text, self.reading)
+        if parsed.error:
+            self._error(ln, col, parsed.code or "FOON401", parsed.error)
+        return TimePoint(text=text.strip(), seconds=parsed.seconds, assumed=parsed.assumed)
+
+
+def _parse_provenance(value: str) -> Provenance:
+    """``file:line`` optionally followed by ``<TAB>source``."""
+    loc, _, source = value.partition("\t")
+    file, sep, line = loc.rpartition(":")
+    if sep and line.strip().isdigit():
+        return Provenance(file=file.strip() or None, line=int(line), source=source.strip() or None)
+    return Provenance(file=loc.strip() or None, source=source.strip() or None)
+
+
+def reading_of(result: ParseResult) -> Reading:
+    """How the file's three-part times were read (for writing new marks)."""
+    return infer_reading(
+        p.text for u in result.subgraph.units if u.motion for s in u.motion.spans
+        for p in (s.start, s.end)
+    )

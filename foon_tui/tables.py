@@ -1,0 +1,108 @@
+"""Side tables of a FOON: object lists (kitchens, goals), motion success rates, utensils.
+
+Loaders raise :class:`TableError`, whose text is ``path:line:col: message``, so a
+CLI can print it as it is and exit 2.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from .model import KitchenItem, MotionRates, ObjectList
+
+
+class TableError(Exception):
+    def __init__(self, path: str, line: int, col: int, message: str) -> None:
+        super().__init__(f"{path}:{line}:{col}: {message}")
+        self.path, self.line, self.col, self.message = path, line, col, message
+
+
+def _read_text(path: str | Path) -> str:
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise TableError(str(path), 1, 1, f"cannot read file: {(exc.strerror or str(exc)).lower()}")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise TableError(str(path), line, 1, "not valid UTF-8; re-save the file as UTF-8") from None
+
+
+def _json_position(text: str, index_path: tuple) -> tuple[int, int]:
+    """Best-effort line of the n-th array element named by a pydantic error location."""
+    if not index_path or not isinstance(index_path[0], int):
+        return 1, 1
+    depth, count, line = 0, -1, 1
+    for ch in text:
+        if ch == "\n":
+            line += 1
+        elif ch in "[{":
+            depth += 1
+            if depth == 2 and ch == "{":
+                count += 1
+                if count == index_path[0]:
+                    return line, 1
+        elif ch in "]}":
+            depth -= 1
+    return 1, 1
+
+
+def parse_object_list(text: str, path: str = "<string>") -> list[KitchenItem]:
+    try:
+        raw = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise TableError(path, exc.lineno, exc.colno, f"invalid JSON: {exc.msg.lower()}") from None
+    if isinstance(raw, dict):  # a single goal object is accepted too
+        raw = [raw]
+    try:
+        return list(ObjectList.model_validate(raw).root)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = tuple(err["loc"])
+        line, col = _json_position(text, loc)
+        where = ".".join(str(p) for p in loc) or "top level"
+        raise TableError(
+            path, line, col,
+            f"object list entry {where}: {err['msg'].lower()} (each entry needs "
+            '"label", "states", "ingredients" and "container")',
+        ) from None
+
+
+def load_object_list(path: str | Path) -> list[KitchenItem]:
+    """A kitchen or goal file: a JSON array of ``{label, states, ingredients, container}``."""
+    return parse_object_list(_read_text(path), str(path))
+
+
+def parse_motion_rates(text: str, path: str = "<string>") -> MotionRates:
+    rates: dict[str, float] = {}
+    for ln, line in enumerate(text.splitlines(), start=1):
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        label, sep, value = line.rstrip().rpartition("\t")
+        if not sep:
+            raise TableError(path, ln, 1, "expected motion<TAB>rate, e.g. 'chop\t0.8'")
+        try:
+            rate = float(value)
+        except ValueError:
+            raise TableError(path, ln, len(label) + 2,
+                             f"rate '{value}' is not a number between 0 and 1") from None
+        if not 0.0 <= rate <= 1.0:
+            raise TableError(path, ln, len(label) + 2, f"rate {rate} is not between 0 and 1")
+        rates[label.strip()] = rate
+    return MotionRates(rates=rates)
+
+
+def load_motion_rates(path: str | Path) -> MotionRates:
+    return parse_motion_rates(_read_text(path), str(path))
+
+
+def parse_utensils(text: str) -> list[str]:
+    return [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
+
+
+def load_utensils(path: str | Path) -> list[str]:
+    return parse_utensils(_read_text(path))

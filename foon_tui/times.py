@@ -1,0 +1,144 @@
+"""Video times as annotators write them: parse to seconds, format back.
+
+Real files mix ``m:ss``, ``h:mm:ss`` and ``m:ss:xx`` (``xx`` = hundredths of a
+second), plus ``Assumed``/``assumed``/``Assume`` placeholders. Three-part times
+are ambiguous, so the reading is chosen per file (:func:`infer_reading`).
+"""
+
+from __future__ import annotations
+
+import re
+from enum import Enum
+from typing import Iterable, NamedTuple
+
+ASSUMED_WORDS = frozenset({"assumed", "assume"})
+
+_NUMERIC = re.compile(r"^\d+(?::\d+){0,2}(?:\.\d+)?$")
+
+
+class Reading(str, Enum):
+    """How a three-part time ``a:b:c`` reads in a given file."""
+
+    HUNDREDTHS = "m:ss:xx"
+    HOURS = "h:mm:ss"
+
+
+class TimeFormat(str, Enum):
+    """The syntax a file writes its times in, used when the app writes a mark."""
+
+    MSS = "m:ss"
+    MSSXX = "m:ss:xx"
+    HMMSS = "h:mm:ss"
+
+
+class ParsedTime(NamedTuple):
+    seconds: float | None
+    assumed: bool
+    error: str | None  # why the text is not a valid time, for diagnostics
+    code: str | None  # FOON401 malformed, FOON403 seconds out of range
+
+
+def is_assumed(text: str) -> bool:
+    return text.strip().lower() in ASSUMED_WORDS
+
+
+def parse_time(text: str, reading: Reading = Reading.HUNDREDTHS) -> ParsedTime:
+    """Parse one time field. Never raises; problems come back in ``error``."""
+    t = text.strip()
+    if is_assumed(t):
+        return ParsedTime(None, True, None, None)
+    if not t:
+        return ParsedTime(None, False, "empty time (expected m:ss, m:ss:xx or Assumed)", "FOON401")
+    if not _NUMERIC.match(t):
+        return ParsedTime(
+            None, False, f"malformed time '{t}' (expected m:ss, m:ss:xx or Assumed)", "FOON401"
+        )
+    frac = 0.0
+    if "." in t:
+        t, _, f = t.partition(".")
+        frac = float("0." + f)
+    parts = [int(p) for p in t.split(":")]
+    if len(parts) == 1:
+        return ParsedTime(parts[0] + frac, False, None, None)
+    if len(parts) == 2:
+        minutes, seconds = parts
+        if seconds >= 60:
+            return _out_of_range(text, seconds)
+        return ParsedTime(minutes * 60 + seconds + frac, False, None, None)
+    a, b, c = parts
+    if reading is Reading.HOURS:
+        if b >= 60:
+            return ParsedTime(None, False, f"minutes {b} in '{text.strip()}' are 60 or more", "FOON403")
+        if c >= 60:
+            return _out_of_range(text, c)
+        return ParsedTime(a * 3600 + b * 60 + c + frac, False, None, None)
+    if b >= 60:
+        return _out_of_range(text, b)
+    if c >= 100:
+        return ParsedTime(
+            None, False, f"hundredths {c} in '{text.strip()}' have more than two digits", "FOON401"
+        )
+    return ParsedTime(a * 60 + b + c / 100, False, None, None)
+
+
+def _out_of_range(text: str, seconds: int) -> ParsedTime:
+    return ParsedTime(
+        None,
+        False,
+        f"seconds {seconds} in '{text.strip()}' are 60 or more (expected m:ss, e.g. 1:05)",
+        "FOON403",
+    )
+
+
+def infer_reading(texts: Iterable[str]) -> Reading:
+    """Choose how ``a:b:c`` reads in one file.
+
+    Files that write hours write (almost) every time with three parts, e.g.
+    ``0:01:46``; files that add hundredths use them now and then among ``m:ss``
+    times, e.g. ``4:21:50`` between ``4:04`` and ``4:24``. A third field of 60 or
+    more can only be hundredths.
+    """
+    two = three = 0
+    for text in texts:
+        t = text.strip()
+        if not _NUMERIC.match(t):
+            continue
+        n = t.count(":")
+        if n == 1:
+            two += 1
+        elif n == 2:
+            three += 1
+            last = t.rsplit(":", 1)[1].split(".")[0]
+            if last.isdigit() and int(last) >= 60:
+                return Reading.HUNDREDTHS
+    return Reading.HOURS if three > two else Reading.HUNDREDTHS
+
+
+def infer_format(texts: Iterable[str], reading: Reading) -> TimeFormat:
+    """The syntax to write new times in, matching what the file already uses."""
+    has_three = False
+    for text in texts:
+        t = text.strip()
+        if _NUMERIC.match(t) and t.count(":") == 2:
+            has_three = True
+            break
+    if not has_three:
+        return TimeFormat.MSS
+    return TimeFormat.HMMSS if reading is Reading.HOURS else TimeFormat.MSSXX
+
+
+def format_time(seconds: float, fmt: TimeFormat = TimeFormat.MSS) -> str:
+    """Write seconds in a file's syntax, rounding to the precision it uses."""
+    seconds = max(0.0, seconds)
+    if fmt is TimeFormat.MSSXX:
+        total = round(seconds * 100)
+        m, rest = divmod(total, 6000)
+        s, xx = divmod(rest, 100)
+        return f"{m}:{s:02d}:{xx:02d}" if xx else f"{m}:{s:02d}"
+    total = round(seconds)
+    if fmt is TimeFormat.HMMSS:
+        h, rest = divmod(total, 3600)
+        m, s = divmod(rest, 60)
+        return f"{h}:{m:02d}:{s:02d}"
+    m, s = divmod(total, 60)
+    return f"{m}:{s:02d}"

@@ -1,0 +1,180 @@
+"""Write a :class:`~foon_tui.model.Subgraph` as FOON text, in either dialect.
+
+A node read from a file keeps its line (``raw``); while the node still says the
+same thing in the same dialect, that line is written back as it was, so an
+unchanged file comes back byte for byte. Anything edited is written in
+canonical form.
+"""
+
+from __future__ import annotations
+
+from .model import Dialect, FunctionalUnit, Motion, ObjectNode, State, Subgraph
+
+
+def _raw_dialect(raw: str) -> Dialect:
+    return "indexed" if len(raw) > 1 and raw[1].isdigit() else "unindexed"
+
+
+def _items(items: tuple[str, ...]) -> str:
+    return ",".join(items)
+
+
+def render_state(s: State, dialect: Dialect) -> str:
+    ident = "" if dialect == "unindexed" or s.id is None else str(s.id)
+    line = f"S{ident}\t{s.label}"
+    if s.related is not None:
+        line += f"\t[{_items(s.related)}]"
+    elif s.ingredients is not None:
+        line += "\t{" + _items(s.ingredients) + "}"
+    return line
+
+
+def render_object_line(o: ObjectNode, dialect: Dialect) -> str:
+    if dialect == "unindexed":
+        return f"O\t{o.label}"
+    ident = "" if o.id is None else str(o.id)
+    line = f"O{ident}\t{o.label}\t{1 if o.motion_flag else 0}"
+    if o.category:
+        line += f"\t{o.category}"
+    if o.marked:
+        line += "\t!"
+    return line
+
+
+def render_motion(m: Motion, dialect: Dialect) -> str:
+    label = m.label + ("*" if m.composite else "")
+    if dialect == "unindexed":
+        return f"M\t{label}"  # the un-indexed dialect carries no ids and no times
+    line = f"M{'' if m.id is None else m.id}\t{label}"
+    if m.time_form == "columns" and m.spans:
+        line += f"\t{m.spans[0].start.text}\t{m.spans[0].end.text}"
+    elif m.time_form == "angle":
+        line += "\t" + "\t".join(
+            f"<{s.start.text}{s.separator}{s.end.text}>" for s in m.spans
+        )
+    elif m.time_form == "assumed" and m.spans:
+        line += f"\t{m.spans[0].start.text}"
+    return line
+
+
+def _same(node, raw: str, canonical: str, dialect: Dialect) -> bool:
+    """Does ``raw`` still say what ``node`` says? Cheap when it is canonical."""
+    if raw == canonical:
+        return True
+    if _raw_dialect(raw) != dialect:
+        return False
+    from .parse import parse_text  # only for lines that are not canonical
+
+    if isinstance(node, State):
+        sub = parse_text(f"O\tx\n{raw}\nM\tm\n").subgraph
+        if not sub.units or not sub.units[0].inputs or not sub.units[0].inputs[0].states:
+            return False
+        again = sub.units[0].inputs[0].states[0]
+        return _fields(again) == _fields(node)
+    if isinstance(node, ObjectNode):
+        sub = parse_text(f"{raw}\nM\tm\n").subgraph
+        if not sub.units or not sub.units[0].inputs:
+            return False
+        return _fields(sub.units[0].inputs[0], "states") == _fields(node, "states")
+    if isinstance(node, Motion):
+        sub = parse_text(f"{raw}\n").subgraph
+        if not sub.units or sub.units[0].motion is None:
+            return False
+        return _motion_fields(sub.units[0].motion) == _motion_fields(node)
+    return False
+
+
+def _fields(node, *skip: str) -> dict:
+    return node.model_dump(exclude={"raw", *skip})
+
+
+def _motion_fields(m: Motion) -> tuple:
+    texts = tuple((s.start.text, s.end.text, s.separator) for s in m.spans)
+    return (m.label, m.id, m.composite, m.time_form, texts)
+
+
+def _line(node, canonical: str, dialect: Dialect) -> str:
+    raw = node.raw
+    if raw is not None and _same(node, raw, canonical, dialect):
+        return raw
+    return canonical
+
+
+def render_object(o: ObjectNode, dialect: Dialect) -> list[str]:
+    lines = [_line(o, render_object_line(o, dialect), dialect)]
+    lines.extend(_line(s, render_state(s, dialect), dialect) for s in o.states)
+    return lines
+
+
+def render_unit(u: FunctionalUnit, dialect: Dialect) -> list[str]:
+    lines: list[str] = []
+    for o in u.inputs:
+        lines.extend(render_object(o, dialect))
+    if u.motion is not None:
+        lines.append(_line(u.motion, render_motion(u.motion, dialect), dialect))
+    for o in u.outputs:
+        lines.extend(render_object(o, dialect))
+    return lines
+
+
+def provenance_lines(u: FunctionalUnit) -> list[str]:
+    out = []
+    for p in u.provenance:
+        text = f"# Provenance:\t{p.file or ''}:{p.line or 0}"
+        if p.source:
+            text += f"\t{p.source}"
+        out.append(text)
+    return out
+
+
+def canonical_layout(sub: Subgraph) -> tuple[str, ...]:
+    return ("#",) * len(sub.headers) + ("//",) + ("U", "//") * len(sub.units)
+
+
+def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
+    d = dialect or sub.dialect
+    layout = sub.layout if sub.layout is not None else canonical_layout(sub)
+    out: list[str] = []
+    h_i = u_i = 0
+    for tok in layout:
+        if tok == "#":
+            if h_i < len(sub.headers):
+                out.append(sub.headers[h_i].text)
+                h_i += 1
+        elif tok == "U":
+            if u_i < len(sub.units):
+                out.extend(_unit_block(sub, sub.units[u_i], d))
+                u_i += 1
+        else:
+            out.append(tok)
+    if h_i < len(sub.headers):  # headers added in memory go after the existing ones
+        at = _after_headers(layout)
+        out[at:at] = [h.text for h in sub.headers[h_i:]]
+    for u in sub.units[u_i:]:
+        if not out or out[-1].strip() != "//":
+            out.append("//")
+        out.extend(_unit_block(sub, u, d))
+        out.append("//")
+    return out
+
+
+def _after_headers(layout: tuple[str, ...]) -> int:
+    n = 0
+    for tok in layout:
+        if tok != "#":
+            break
+        n += 1
+    return n
+
+
+def _unit_block(sub: Subgraph, u: FunctionalUnit, dialect: Dialect) -> list[str]:
+    lines = provenance_lines(u) if sub.provenance_comments else []
+    return lines + render_unit(u, dialect)
+
+
+def write_text(sub: Subgraph, dialect: Dialect | None = None) -> str:
+    lines = write_lines(sub, dialect)
+    if not lines:
+        return ""
+    nl = sub.newline
+    return nl.join(lines) + (nl if sub.final_newline else "")
