@@ -45,6 +45,5 @@ def load(paths: Iterable[str | Path]) -> tuple[UniversalIndex, list[ParseResult]
     results = [read_file(f) for f in sorted(set(files), key=str)]
     index = UniversalIndex()
     for r in results:
-        for u in r.subgraph.units:
-            index.add(u)
+        index.extend(r.subgraph.units)
     return index, results, missing

@@ -8,6 +8,7 @@ the vocabulary (labels, states, motions) with counts.
 
 from __future__ import annotations
 
+import gc
 from collections import Counter
 from dataclasses import dataclass
 from typing import Iterable, Iterator
@@ -39,20 +40,73 @@ class Stats:
     states: int
 
 
+class _Lookups:
+    """Producers, consumers, distinct objects and vocabulary counts of a set of units."""
+
+    def __init__(self) -> None:
+        self.producers: dict[ObjectKey, dict[UnitKey, None]] = {}
+        self.consumers: dict[ObjectKey, dict[UnitKey, None]] = {}
+        self.objects: dict[ObjectKey, ObjectNode] = {}
+        self.refs: dict[ObjectKey, int] = {}
+        self.labels: Counter[str] = Counter()
+        self.states: Counter[str] = Counter()
+        self.motions: Counter[str] = Counter()
+
+    def count(self, key: UnitKey, unit: FunctionalUnit, sign: int) -> None:
+        if unit.motion is not None:
+            _bump(self.motions, unit.motion.label, sign)
+        for objs, links in ((unit.inputs, self.consumers), (unit.outputs, self.producers)):
+            for o in objs:
+                ok = o.key
+                if sign > 0:
+                    links.setdefault(ok, {})[key] = None
+                    n = self.refs.get(ok, 0)
+                    if n == 0:
+                        self.objects[ok] = o
+                    self.refs[ok] = n + 1
+                else:
+                    bucket = links.get(ok)
+                    if bucket is not None:
+                        bucket.pop(key, None)
+                        if not bucket:
+                            del links[ok]
+                    self.refs[ok] -= 1
+                    if self.refs[ok] <= 0:
+                        del self.refs[ok]
+                        del self.objects[ok]
+                _bump(self.labels, o.label, sign)
+                for st in o.states:
+                    _bump(self.states, st.label, sign)
+
+
+def _bump(counter: Counter[str], label: str, sign: int) -> None:
+    n = counter[label] + sign
+    if n > 0:
+        counter[label] = n
+    else:
+        del counter[label]
+
+
 class UniversalIndex:
     def __init__(self, units: Iterable[FunctionalUnit] = ()) -> None:
         self._units: dict[UnitKey, FunctionalUnit] = {}
         self._prov: dict[UnitKey, list[Provenance]] = {}
         self._by_file: dict[str, dict[UnitKey, None]] = {}
-        self._producers: dict[ObjectKey, dict[UnitKey, None]] = {}
-        self._consumers: dict[ObjectKey, dict[UnitKey, None]] = {}
-        self._objects: dict[ObjectKey, ObjectNode] = {}
-        self._object_refs: Counter[ObjectKey] = Counter()
-        self.labels: Counter[str] = Counter()
-        self.states: Counter[str] = Counter()
-        self.motions: Counter[str] = Counter()
-        for u in units:
-            self.add(u)
+        # Built on the first lookup, then kept up to date by add/remove: loading a
+        # FOON to merge it never pays for them.
+        self._lookups: _Lookups | None = None
+        self.extend(units)
+
+    def extend(self, units: Iterable[FunctionalUnit]) -> None:
+        """Add many units (bulk load: the cyclic GC is paused, nothing here makes cycles)."""
+        was_enabled = gc.isenabled()
+        gc.disable()
+        try:
+            for u in units:
+                self.add(u)
+        finally:
+            if was_enabled:
+                gc.enable()
 
     # --- mutation ----------------------------------------------------------
     def add(self, unit: FunctionalUnit) -> AddResult:
@@ -71,7 +125,8 @@ class UniversalIndex:
         for p in unit.provenance:
             if p.file is not None:
                 self._by_file.setdefault(p.file, {})[key] = None
-        self._count(unit, +1)
+        if self._lookups is not None:
+            self._lookups.count(key, unit, +1)
         return AddResult(True, unit, tuple(unit.provenance))
 
     def remove(self, unit: FunctionalUnit | UnitKey, provenance: Provenance | None = None) -> bool:
@@ -90,7 +145,8 @@ class UniversalIndex:
         if not prov:
             stored = self._units.pop(key)
             del self._prov[key]
-            self._count(stored, -1)
+            if self._lookups is not None:
+                self._lookups.count(key, stored, -1)
         return True
 
     def remove_file(self, file: str) -> int:
@@ -101,36 +157,28 @@ class UniversalIndex:
                 self.remove(key, p)
         return len(keys)
 
-    def _count(self, unit: FunctionalUnit, sign: int) -> None:
-        key = unit.key
-        if unit.motion is not None:
-            self._bump(self.motions, unit.motion.label, sign)
-        for objs, links in ((unit.inputs, self._consumers), (unit.outputs, self._producers)):
-            for o in objs:
-                ok = o.key
-                if sign > 0:
-                    links.setdefault(ok, {})[key] = None
-                    if ok not in self._objects:
-                        self._objects[ok] = o
-                else:
-                    bucket = links.get(ok)
-                    if bucket is not None:
-                        bucket.pop(key, None)
-                        if not bucket:
-                            del links[ok]
-                self._object_refs[ok] += sign
-                if self._object_refs[ok] <= 0:
-                    del self._object_refs[ok]
-                    self._objects.pop(ok, None)
-                self._bump(self.labels, o.label, sign)
-                for s in o.states:
-                    self._bump(self.states, s.label, sign)
+    def _look(self) -> _Lookups:
+        if self._lookups is None:
+            lookups = _Lookups()
+            for key, unit in self._units.items():
+                lookups.count(key, unit, +1)
+            self._lookups = lookups
+        return self._lookups
 
-    @staticmethod
-    def _bump(counter: Counter[str], label: str, sign: int) -> None:
-        counter[label] += sign
-        if counter[label] <= 0:
-            del counter[label]
+    @property
+    def labels(self) -> Counter[str]:
+        """How often each object label occurs across the units."""
+        return self._look().labels
+
+    @property
+    def states(self) -> Counter[str]:
+        """How often each state label occurs across the units' objects."""
+        return self._look().states
+
+    @property
+    def motions(self) -> Counter[str]:
+        """How many units use each motion label."""
+        return self._look().motions
 
     # --- lookups -----------------------------------------------------------
     def __len__(self) -> int:
@@ -158,24 +206,24 @@ class UniversalIndex:
 
     def producers(self, obj: ObjectNode | ObjectKey) -> list[FunctionalUnit]:
         key = obj if isinstance(obj, tuple) else obj.key
-        return [self._units[k] for k in self._producers.get(key, ())]
+        return [self._units[k] for k in self._look().producers.get(key, ())]
 
     def consumers(self, obj: ObjectNode | ObjectKey) -> list[FunctionalUnit]:
         key = obj if isinstance(obj, tuple) else obj.key
-        return [self._units[k] for k in self._consumers.get(key, ())]
+        return [self._units[k] for k in self._look().consumers.get(key, ())]
 
     def objects(self) -> list[ObjectNode]:
         """One representative per distinct object, in first-seen order."""
-        return list(self._objects.values())
+        return list(self._look().objects.values())
 
     def object_count(self, obj: ObjectNode | ObjectKey) -> int:
         key = obj if isinstance(obj, tuple) else obj.key
-        return self._object_refs.get(key, 0)
+        return self._look().refs.get(key, 0)
 
     def stats(self) -> Stats:
         return Stats(
             units=len(self._units),
-            objects=len(self._objects),
+            objects=len(self._look().objects),
             motions=len(self.motions),
             labels=len(self.labels),
             states=len(self.states),

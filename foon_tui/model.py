@@ -12,7 +12,6 @@ inputs and outputs. IDs, motion flags, times and provenance are not identity.
 
 from __future__ import annotations
 
-from functools import cached_property
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, RootModel, model_validator
@@ -32,8 +31,24 @@ _RAW = (
 )
 
 
+class cached_key:
+    """Like functools.cached_property, without its lock (identity keys are hot in merges)."""
+
+    def __init__(self, fn) -> None:
+        self.fn = fn
+        self.name = fn.__name__
+        self.__doc__ = fn.__doc__
+
+    def __get__(self, obj, cls=None):
+        if obj is None:
+            return self
+        value = self.fn(obj)
+        obj.__dict__[self.name] = value
+        return value
+
+
 class _Value(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", ignored_types=(cached_property,))
+    model_config = ConfigDict(frozen=True, extra="forbid", ignored_types=(cached_key,))
 
 
 class State(_Value):
@@ -55,7 +70,7 @@ class State(_Value):
             raise ValueError("a state has either [related objects] or {ingredients}, not both")
         return self
 
-    @cached_property
+    @cached_key
     def key(self) -> StateKey:
         if self.ingredients is not None:
             return (self.label, "{", tuple(sorted(self.ingredients)))
@@ -77,7 +92,7 @@ class ObjectNode(_Value):
     states: tuple[State, ...] = ()
     raw: str | None = Field(None, repr=False, description=_RAW)
 
-    @cached_property
+    @cached_key
     def key(self) -> ObjectKey:
         return (self.label, tuple(sorted(s.key for s in self.states)))
 
@@ -142,7 +157,7 @@ class FunctionalUnit(_Value):
     outputs: tuple[ObjectNode, ...] = ()
     provenance: tuple[Provenance, ...] = ()
 
-    @cached_property
+    @cached_key
     def key(self) -> UnitKey:
         return (
             self.motion.label if self.motion else "",

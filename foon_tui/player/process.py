@@ -1,0 +1,297 @@
+"""Find, start, attach to and stop an mpv process with a private IPC socket."""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import os
+import shutil
+import stat
+import sys
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, Self
+
+from .ipc import MpvClient, MpvConnectionError
+
+INSTALL_HINT = (
+    "Install it with `sudo apt-get install mpv` (Debian/Ubuntu), "
+    "`brew install mpv` (macOS), or see https://mpv.io/installation/"
+)
+
+# sun_path is 108 bytes on Linux and 104 on macOS/BSD, including the trailing NUL.
+MAX_SOCKET_PATH = 103 if sys.platform == "darwin" or "bsd" in sys.platform else 107
+
+
+class MpvNotInstalled(RuntimeError):
+    """mpv is not on PATH (or the given binary does not exist)."""
+
+    def __init__(self, name: str = "mpv") -> None:
+        self.name = name
+        super().__init__(f"mpv was not found (looked for {name!r} on PATH). {INSTALL_HINT}")
+
+
+class MpvStartError(RuntimeError):
+    """mpv could not be started, or did not open its IPC socket in time."""
+
+
+def find_mpv(binary: str | os.PathLike[str] | None = None) -> str:
+    """Absolute path of the mpv executable, or MpvNotInstalled with install advice."""
+    name = os.fspath(binary) if binary else "mpv"
+    found = shutil.which(name)
+    if not found:
+        raise MpvNotInstalled(name)
+    return found
+
+
+def make_private_dir(prefix: str = "foon-mpv-") -> Path:
+    """A fresh temp directory only we can enter.
+
+    mpv's IPC accepts any command (including ``run``), so anyone who can reach the
+    socket can run programs as us: the socket must live where nobody else can.
+    """
+    path = Path(tempfile.mkdtemp(prefix=prefix))
+    os.chmod(path, 0o700)  # mkdtemp already uses 0700; say it explicitly and verify
+    verify_private_dir(path)
+    return path
+
+
+def verify_private_dir(path: Path) -> None:
+    st = os.lstat(path)
+    mode = stat.S_IMODE(st.st_mode)
+    if not stat.S_ISDIR(st.st_mode) or mode != 0o700 or st.st_uid != os.getuid():
+        raise MpvStartError(
+            f"refusing to use {path} for the mpv socket: expected a directory owned by "
+            f"uid {os.getuid()} with mode 0700, found mode {mode:04o} owned by uid {st.st_uid}"
+        )
+
+
+def check_socket_path(path: Path) -> None:
+    """Unix socket paths have a small fixed limit; fail clearly instead of EINVAL."""
+    size = len(os.fsencode(path))
+    if size > MAX_SOCKET_PATH:
+        raise MpvStartError(
+            f"socket path {path} is {size} bytes long; unix sockets allow at most "
+            f"{MAX_SOCKET_PATH}. Use a shorter directory."
+        )
+
+
+def mpv_args(
+    socket_path: Path,
+    *,
+    headless: bool = False,
+    idle: bool = True,
+    pause: bool = True,
+    force_window: bool = True,
+    extra_args: Sequence[str] = (),
+    file: str | os.PathLike[str] | None = None,
+) -> list[str]:
+    """Command-line options (without the binary) for an mpv we drive over IPC."""
+    args = [
+        f"--input-ipc-server={socket_path}",
+        # mpv must not read keys from or draw on the terminal the TUI owns.
+        "--input-terminal=no",
+        "--msg-level=all=warn",
+        # At the end stay paused on the last frame instead of unloading the file.
+        "--keep-open=yes",
+    ]
+    if idle:
+        args.append("--idle=yes")
+    if pause:
+        args.append("--pause")
+    if headless:
+        # Tests: no window, no sound, and no user config to make runs differ.
+        args += ["--vo=null", "--ao=null", "--no-config"]
+    elif force_window:
+        args.append("--force-window=yes")  # show the window even before a file is loaded
+    args += list(extra_args)
+    if file is not None:
+        args += ["--", os.fspath(file)]  # "--": a file named "-x" is not an option
+    return args
+
+
+async def socket_accepts(path: Path) -> bool:
+    """True if something is listening on the unix socket at ``path``."""
+    try:
+        _reader, writer = await asyncio.open_unix_connection(os.fspath(path))
+    except OSError:
+        return False
+    writer.close()
+    with contextlib.suppress(OSError):
+        await writer.wait_closed()
+    return True
+
+
+async def wait_for_socket(
+    path: Path,
+    *,
+    timeout: float = 10.0,
+    process: asyncio.subprocess.Process | None = None,
+    log_path: Path | None = None,
+) -> None:
+    """Poll until the socket accepts a connection; fail early if ``process`` exits."""
+    loop = asyncio.get_running_loop()
+    deadline = loop.time() + timeout
+    delay = 0.01
+    while True:
+        if process is not None and process.returncode is not None:
+            raise MpvStartError(
+                f"mpv exited with code {process.returncode} before opening its IPC socket"
+                + _log_tail(log_path)
+            )
+        if await socket_accepts(path):
+            return
+        if loop.time() >= deadline:
+            raise MpvStartError(
+                f"mpv did not open its IPC socket {path} within {timeout:g} s"
+                + _log_tail(log_path)
+            )
+        await asyncio.sleep(delay)
+        delay = min(delay * 2, 0.1)
+
+
+def _log_tail(log_path: Path | None, lines: int = 20) -> str:
+    if log_path is None:
+        return ""
+    try:
+        text = log_path.read_text(errors="replace").strip()
+    except OSError:
+        return ""
+    return "\nmpv said:\n" + "\n".join(text.splitlines()[-lines:]) if text else ""
+
+
+class MpvProcess:
+    """An mpv subprocess listening on an IPC socket.
+
+    By default the socket is ``<private 0700 temp dir>/mpv.sock``; pass ``socket_path``
+    to choose it (e.g. to restart mpv on the same path). mpv's warnings go to
+    ``log_path`` inside the private directory, which stop() removes.
+    """
+
+    def __init__(
+        self,
+        *,
+        mpv: str | os.PathLike[str] | None = None,
+        socket_path: str | os.PathLike[str] | None = None,
+        headless: bool = False,
+        idle: bool = True,
+        pause: bool = True,
+        force_window: bool = True,
+        extra_args: Sequence[str] = (),
+    ) -> None:
+        self._binary = mpv
+        self._requested_socket = Path(socket_path) if socket_path is not None else None
+        self._options: dict[str, Any] = {
+            "headless": headless,
+            "idle": idle,
+            "pause": pause,
+            "force_window": force_window,
+            "extra_args": tuple(extra_args),
+        }
+        self.private_dir: Path | None = None
+        self.socket_path: Path | None = self._requested_socket
+        self.log_path: Path | None = None
+        self.args: list[str] = []
+        self._process: asyncio.subprocess.Process | None = None
+
+    @property
+    def pid(self) -> int | None:
+        return self._process.pid if self._process else None
+
+    @property
+    def returncode(self) -> int | None:
+        return self._process.returncode if self._process else None
+
+    @property
+    def running(self) -> bool:
+        return self._process is not None and self._process.returncode is None
+
+    async def start(
+        self, file: str | os.PathLike[str] | None = None, *, timeout: float = 10.0
+    ) -> None:
+        """Start mpv and return once its socket accepts connections."""
+        if self.running:
+            raise MpvStartError(f"mpv is already running (pid {self.pid})")
+        binary = find_mpv(self._binary)
+        self.private_dir = make_private_dir()
+        self.socket_path = self._requested_socket or self.private_dir / "mpv.sock"
+        self.log_path = self.private_dir / "mpv.log"
+        try:
+            check_socket_path(self.socket_path)
+            # mpv silently replaces whatever is at the path: never steal a live socket.
+            if self._requested_socket is not None and await socket_accepts(self.socket_path):
+                raise MpvStartError(
+                    f"something is already listening on {self.socket_path}; "
+                    "attach to it instead of starting another mpv"
+                )
+            self.args = [binary, *mpv_args(self.socket_path, file=file, **self._options)]
+            log_fd = os.open(self.log_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+            try:
+                self._process = await asyncio.create_subprocess_exec(
+                    *self.args,
+                    stdin=asyncio.subprocess.DEVNULL,
+                    stdout=asyncio.subprocess.DEVNULL,
+                    stderr=log_fd,
+                    # Own session: the terminal's Ctrl+C/Ctrl+Z go to the TUI, not mpv.
+                    start_new_session=True,
+                )
+            finally:
+                os.close(log_fd)  # the child holds its own copy
+            await wait_for_socket(
+                self.socket_path, timeout=timeout, process=self._process, log_path=self.log_path
+            )
+        except BaseException:
+            await self.stop()
+            raise
+
+    async def stop(self, timeout: float = 3.0) -> int | None:
+        """Terminate mpv (kill it if it ignores SIGTERM) and remove the private dir."""
+        process = self._process
+        if process is not None and process.returncode is None:
+            with contextlib.suppress(ProcessLookupError):
+                process.terminate()
+            try:
+                async with asyncio.timeout(timeout):
+                    await process.wait()
+            except TimeoutError:
+                with contextlib.suppress(ProcessLookupError):
+                    process.kill()
+                await process.wait()
+        if self.private_dir is not None:
+            shutil.rmtree(self.private_dir, ignore_errors=True)
+            self.private_dir = None
+        return process.returncode if process else None
+
+    async def client(self, **client_options: Any) -> MpvClient:
+        """A connected MpvClient for this process."""
+        if self.socket_path is None or not self.running:
+            raise MpvStartError("mpv is not running; call start() first")
+        client = MpvClient(**client_options)
+        await client.connect(self.socket_path)
+        return client
+
+    async def __aenter__(self) -> Self:
+        await self.start()
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.stop()
+
+
+async def attach(
+    socket_path: str | os.PathLike[str], *, timeout: float = 2.0, **client_options: Any
+) -> MpvClient:
+    """Connect to an mpv someone else started with ``--input-ipc-server=<socket_path>``."""
+    path = Path(socket_path)
+    check_socket_path(path)
+    client = MpvClient(**client_options)
+    try:
+        await client.connect(path, retry_for=timeout)
+    except MpvConnectionError as exc:
+        await client.close()
+        raise MpvConnectionError(
+            f"no mpv is listening on {path} ({exc}). "
+            f"Start one with: mpv --idle=yes --input-ipc-server={path}"
+        ) from exc
+    return client

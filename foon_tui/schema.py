@@ -1,0 +1,67 @@
+"""JSON Schemas generated from the pydantic models: the models are the single source.
+
+The exported schemas describe shapes only; rules across fields (an end before
+its start, one id with two labels) need the models, so validation always runs
+through them (``foon validate``).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Callable
+
+from pydantic import BaseModel
+
+from .model import SCHEMA_VERSION, ObjectList, Subgraph
+
+DRAFT = "https://json-schema.org/draft/2020-12/schema"
+ID_BASE = "urn:foon-tui:schema:"
+SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
+
+
+# name -> (model factory, title)
+SCHEMAS: dict[str, tuple[Callable[[], type[BaseModel]], str]] = {
+    "subgraph": (lambda: Subgraph, "FOON subgraph (JSON form)"),
+    "object-list": (lambda: ObjectList, "FOON object list (kitchen.json, goal_nodes.json)"),
+}
+
+
+def filename(name: str) -> str:
+    return f"{name}.v{SCHEMA_VERSION}.schema.json"
+
+
+def generate(name: str) -> dict:
+    factory, title = SCHEMAS[name]
+    body = factory().model_json_schema(mode="validation")
+    schema = {"$schema": DRAFT, "$id": f"{ID_BASE}{filename(name)}", "title": title}
+    schema.update({k: v for k, v in body.items() if k != "title"})
+    return schema
+
+
+def render(name: str) -> str:
+    return json.dumps(generate(name), indent=2, sort_keys=False, ensure_ascii=False) + "\n"
+
+
+def write_all(directory: Path = SCHEMA_DIR) -> list[Path]:
+    directory.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name in SCHEMAS:
+        path = directory / filename(name)
+        path.write_text(render(name), encoding="utf-8")
+        written.append(path)
+    return written
+
+
+def drifted(directory: Path = SCHEMA_DIR) -> list[str]:
+    """Schema files that differ from what the models generate (missing ones included)."""
+    out = []
+    for name in SCHEMAS:
+        path = directory / filename(name)
+        try:
+            current = path.read_text(encoding="utf-8")
+        except OSError:
+            current = None
+        if current != render(name):
+            out.append(str(path))
+    return out

@@ -1,0 +1,81 @@
+"""The in-memory universal index: identity, dedup, O(1) add/remove, lookups."""
+
+from __future__ import annotations
+
+from foon_tui.index import UniversalIndex
+from foon_tui.model import FunctionalUnit, Motion, ObjectNode, Provenance, State
+from foon_tui.parse import parse_text, read_file
+
+
+def obj(label, *states):
+    return ObjectNode(label=label, states=tuple(states))
+
+
+def unit(motion, ins, outs, file="a.txt", line=1):
+    return FunctionalUnit(inputs=tuple(ins), motion=Motion(label=motion), outputs=tuple(outs),
+                          provenance=(Provenance(file=file, line=line),))
+
+
+def test_identity_ignores_order_ids_flags_times_and_provenance():
+    a = parse_text("O1\tbowl\t1\nS2\tcontains\t{salt,pepper}\nS3\tclean\nO4\tspoon\t0\n"
+                   "M5\tmix\t0:01\t0:02\nO1\tbowl\t1\nS6\tmixed\n").subgraph.units[0]
+    b = parse_text("O\tspoon\nO\tbowl\nS\tclean\nS\tcontains\t{pepper,salt}\nM\tmix\n"
+                   "O\tbowl\nS\tmixed\n").subgraph.units[0]
+    assert a.key == b.key
+
+
+def test_ingredients_are_a_multiset():
+    one = obj("bowl", State(label="contains", ingredients=("sugar",)))
+    two = obj("bowl", State(label="contains", ingredients=("sugar", "sugar")))
+    assert one.key != two.key
+
+
+def test_related_and_ingredients_differ():
+    assert obj("x", State(label="in", related=("bowl",))).key != \
+        obj("x", State(label="in", ingredients=("bowl",))).key
+
+
+def test_add_deduplicates_and_keeps_every_copy():
+    ix = UniversalIndex()
+    u1 = unit("chop", [obj("onion", State(label="whole"))], [obj("onion", State(label="chopped"))])
+    u2 = u1.model_copy(update={"provenance": (Provenance(file="b.txt", line=9),)})
+    assert ix.add(u1).added
+    r = ix.add(u2)
+    assert not r.added and [str(p) for p in r.provenance] == ["a.txt:1", "b.txt:9"]
+    assert len(ix) == 1
+
+
+def test_remove_one_copy_then_the_unit_and_lookups_follow():
+    ix = UniversalIndex()
+    onion = obj("onion", State(label="chopped"))
+    u1 = unit("chop", [obj("onion")], [onion])
+    u2 = u1.model_copy(update={"provenance": (Provenance(file="b.txt", line=2),)})
+    ix.add(u1)
+    ix.add(u2)
+    assert [u.key for u in ix.producers(onion)] == [u1.key]
+    assert ix.motions["chop"] == 1 and ix.labels["onion"] == 2
+    assert ix.remove(u1, Provenance(file="a.txt", line=1))
+    assert len(ix) == 1 and ix.provenance(u1) == (Provenance(file="b.txt", line=2),)
+    assert ix.remove_file("b.txt") == 1
+    assert len(ix) == 0 and ix.producers(onion) == [] and "chop" not in ix.motions
+    assert ix.labels["onion"] == 0
+
+
+def test_lookups_built_lazily_stay_in_sync_with_later_adds():
+    ix = UniversalIndex()
+    bowl = obj("bowl", State(label="contains", ingredients=("salt",)))
+    ix.add(unit("pour", [obj("bowl"), obj("salt")], [bowl]))
+    assert ix.stats().objects == 3  # builds the lookups
+    ix.add(unit("mix", [bowl], [obj("bowl", State(label="mixed"))]))
+    assert [u.motion.label for u in ix.consumers(bowl)] == ["mix"]
+    assert ix.stats().units == 2 and ix.stats().objects == 4
+
+
+def test_shared_universal_loads_as_exactly_2376_units(universal_file):
+    r = read_file(universal_file)
+    ix = UniversalIndex(r.subgraph.units)
+    assert len(r.subgraph.units) == 2376
+    assert len(ix) == 2376  # no duplicates in FOON.txt
+    assert sum(1 for u in ix if not u.outputs) == 1
+    st = ix.stats()
+    assert st.motions == 129 and st.units == 2376
