@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import gc
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 from .index import UniversalIndex
 from .parse import ParseResult, read_file
@@ -42,8 +43,15 @@ def expand_paths(paths: Iterable[str | Path]) -> tuple[list[Path], list[str]]:
 def load(paths: Iterable[str | Path]) -> tuple[UniversalIndex, list[ParseResult], list[str]]:
     """Parse every FOON file under ``paths`` into one deduplicated index."""
     files, missing = expand_paths(paths)
-    results = [read_file(f) for f in sorted(set(files), key=str)]
-    index = UniversalIndex()
-    for r in results:
-        index.extend(r.subgraph.units)
+    # Loading makes many small objects and no cycles; pausing the cyclic GC halves the time.
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        results = [read_file(f) for f in sorted(set(files), key=str)]
+        index = UniversalIndex()
+        for r in results:
+            index.extend(r.subgraph.units)
+    finally:
+        if was_enabled:
+            gc.enable()
     return index, results, missing

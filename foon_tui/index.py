@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import gc
 from collections import Counter
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from typing import Iterable, Iterator
 
 from .model import (
     Dialect,

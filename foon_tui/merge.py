@@ -9,9 +9,9 @@ the output again gives the same bytes.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable
 
 from .files import load
 from .index import UniversalIndex

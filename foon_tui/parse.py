@@ -34,6 +34,22 @@ from .times import Reading, infer_reading, is_assumed, parse_time
 _HEADER = re.compile(r"^#\s*([A-Za-z][\w -]*?)\s*:\s*(.*?)\s*$")
 _ANGLE = re.compile(r"<([^<>]*)>")
 PROVENANCE_KEY = "provenance"
+_THREE_PART = re.compile(r"\d:\d+:\d")
+
+# Nodes are immutable values, so identical lines share one node across every file
+# parsed in this process (most objects recur: 11,625 object blocks in the shared
+# universal FOON are 4,361 distinct ones). Only lines that parsed cleanly are
+# cached, so a cache hit never skips a diagnostic.
+_STATES: dict[str, State] = {}
+_OBJECTS: dict[tuple[str, ...], ObjectNode] = {}
+_MOTIONS: dict[object, Motion] = {}
+_CACHE_LIMIT = 200_000
+
+
+def _trim_caches() -> None:
+    for cache in (_STATES, _OBJECTS, _MOTIONS):
+        if len(cache) > _CACHE_LIMIT:
+            cache.clear()
 
 
 @dataclass(slots=True)
@@ -170,8 +186,7 @@ def parse_bytes(data: bytes, path: str = "<bytes>") -> ParseResult:
             )
         )
         text = data.decode("utf-8", errors="replace")
-    if text.startswith("\ufeff"):
-        text = text[1:]
+    text = text.removeprefix("\ufeff")
     result = parse_text(text, path)
     result.diagnostics[:0] = diags
     return result
@@ -195,7 +210,7 @@ class _Parser:
         self.newline = "\r\n" if "\r\n" in text else "\n"
         self.final_newline = text.endswith("\n")
         body = text[:-1] if self.final_newline else text
-        self.lines = [ln[:-1] if ln.endswith("\r") else ln for ln in body.split("\n")]
+        self.lines = [ln.removesuffix("\r") for ln in body.split("\n")]
         if text == "":
             self.lines = []
         self.diags: list[Diagnostic] = []
@@ -208,9 +223,10 @@ class _Parser:
         self.pending_prov: list[Provenance] = []
         self.saw_prov = False
         self._reading: Reading | None = None  # worked out on the first time field
-        self._state_cache: dict[str, State] = {}
-        self._object_cache: dict[tuple[str, ...], ObjectNode] = {}
-        self._motion_cache: dict[str, Motion] = {}
+        _trim_caches()
+        self._state_cache = _STATES
+        self._object_cache = _OBJECTS
+        self._motion_cache = _MOTIONS
         self._reset_unit()
 
     @property
@@ -235,8 +251,8 @@ class _Parser:
         self.motion: Motion | None = None
         self.start_line = 0
         self.motion_line = 0
-        # (line, raw, fields, id) of the O line and S lines of the object being read
-        self.obj_block: list[tuple[int, str, list[str], int | None]] = []
+        # (line, raw) of the O line and S lines of the object being read
+        self.obj_block: list[tuple[int, str]] = []
 
     def _error(self, line: int, col: int, code: str, message: str) -> None:
         self.diags.append(Diagnostic(path=self.path, line=line, col=col, code=code, message=message))
@@ -246,16 +262,18 @@ class _Parser:
         if not block:
             return
         self.obj_block = []
-        key = tuple(raw for _, raw, _, _ in block)
+        key = tuple([raw for _, raw in block])
         obj = self._object_cache.get(key)
         if obj is None:
             n_before = len(self.diags)
-            ln, raw, fields, ident = block[0]
+            ln, raw = block[0]
+            fields, ident = _split(raw)
             states = []
-            for s_ln, s_raw, s_fields, s_ident in block[1:]:
+            for s_ln, s_raw in block[1:]:
                 state = self._state_cache.get(s_raw)
                 if state is None:
                     n_state = len(self.diags)
+                    s_fields, s_ident = _split(s_raw)
                     state = self._make_state(s_ln, s_raw, s_fields, s_ident)
                     if len(self.diags) == n_state:
                         self._state_cache[s_raw] = state
@@ -294,27 +312,30 @@ class _Parser:
     def run(self) -> ParseResult:
         state_line, motion_line = self._state_line, self._motion_line
         for ln, raw in enumerate(self.lines, start=1):
-            fields = raw.split("\t")
-            head = fields[0]
-            kind = head[:1]
-            if (kind == "S" or kind == "O" or kind == "M") and (len(head) == 1 or head[1:].isdigit()):
-                ident = int(head[1:]) if len(head) > 1 else None
-                if self.dialect is None:
-                    self.dialect = "indexed" if ident is not None else "unindexed"
-                if not self.open:
-                    self._open_unit(ln)
-                if kind == "S":
-                    if self.obj_block:
-                        self.obj_block.append((ln, raw, fields, ident))
+            kind = raw[:1]
+            if kind == "S" or kind == "O" or kind == "M":
+                tab = raw.find("\t")
+                head = raw if tab < 0 else raw[:tab]
+                if len(head) == 1 or head[1:].isdigit():
+                    if self.dialect is None:
+                        self.dialect = "indexed" if len(head) > 1 else "unindexed"
+                    if not self.open:
+                        self._open_unit(ln)
+                    # Lines are split into fields only when their node is not cached.
+                    if kind == "S":
+                        if self.obj_block:
+                            self.obj_block.append((ln, raw))
+                        else:
+                            state_line(ln, raw)
+                    elif kind == "O":
+                        if self.obj_block:
+                            self._flush_object()
+                        self.obj_block = [(ln, raw)]
                     else:
-                        state_line(ln, raw, fields, ident)
-                elif kind == "O":
-                    if self.obj_block:
-                        self._flush_object()
-                    self.obj_block = [(ln, raw, fields, ident)]
-                else:
-                    motion_line(ln, raw, fields, ident)
-                continue
+                        motion_line(ln, raw)
+                    continue
+            else:
+                head = raw.split("\t", 1)[0]
             stripped = raw.strip()
             if stripped == "//":
                 self._close_unit(ln - 1)
@@ -368,10 +389,6 @@ class _Parser:
         self.layout.append("#")
 
     # --- line kinds ----------------------------------------------------------
-    def _object_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
-        self._flush_object()
-        self.obj_block = [(ln, raw, fields, ident)]
-
     def _make_object(
         self, ln: int, raw: str, fields: list[str], ident: int | None, states: tuple[State, ...]
     ) -> ObjectNode:
@@ -408,12 +425,12 @@ class _Parser:
             states=states, raw=raw,
         )
 
-    def _state_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
+    def _state_line(self, ln: int, raw: str) -> None:
         if not self.obj_block:
             self._error(ln, 1, "FOON105", "state line comes before any object line; "
                         "move it under the O line it describes")
             return
-        self.obj_block.append((ln, raw, fields, ident))
+        self.obj_block.append((ln, raw))
 
     def _make_state(self, ln: int, raw: str, fields: list[str], ident: int | None) -> State:
         label = fields[1].strip() if len(fields) > 1 else ""
@@ -466,18 +483,21 @@ class _Parser:
             seen.add(i)
         return tuple(items)
 
-    def _motion_line(self, ln: int, raw: str, fields: list[str], ident: int | None) -> None:
+    def _motion_line(self, ln: int, raw: str) -> None:
         self._flush_object()
         if self.motion is not None:
             self._error(ln, 1, "FOON204", f"second motion in one unit (the first is on line "
                         f"{self.motion_line}); end the unit with // before this line")
             return
         self.motion_line = ln
-        cached = self._motion_cache.get(raw)
+        # Three-part times read differently per file, so such lines are cached per reading.
+        ckey = (raw, self.reading) if _THREE_PART.search(raw) else raw
+        cached = self._motion_cache.get(ckey)
         if cached is not None:
             self.motion = cached
             return
         n_before = len(self.diags)
+        fields, ident = _split(raw)
         label = fields[1].strip() if len(fields) > 1 else ""
         composite = label.endswith("*")
         if composite:
@@ -491,7 +511,7 @@ class _Parser:
             label=label, id=ident, composite=composite, spans=spans, time_form=form, raw=raw
         )
         if len(self.diags) == n_before:
-            self._motion_cache[raw] = self.motion
+            self._motion_cache[ckey] = self.motion
 
     def _spans(self, ln: int, fields: list[str]) -> tuple[tuple[TimeSpan, ...], str]:
         rest = [f for f in fields[2:] if f.strip()]
@@ -531,6 +551,12 @@ class _Parser:
         if parsed.error:
             self._error(ln, col, parsed.code or "FOON401", parsed.error)
         return TimePoint(text=text.strip(), seconds=parsed.seconds, assumed=parsed.assumed)
+
+
+def _split(raw: str) -> tuple[list[str], int | None]:
+    fields = raw.split("\t")
+    head = fields[0]
+    return fields, (int(head[1:]) if len(head) > 1 else None)
 
 
 def _parse_provenance(value: str) -> Provenance:

@@ -8,8 +8,9 @@ are ambiguous, so the reading is chosen per file (:func:`infer_reading`).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from enum import Enum
-from typing import Iterable, NamedTuple
+from typing import NamedTuple
 
 ASSUMED_WORDS = frozenset({"assumed", "assume"})
 
