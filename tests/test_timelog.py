@@ -165,8 +165,12 @@ def test_invalid_utf8_does_not_stop_loading(tmp_path: Path) -> None:
         ("a.vtt", "hello\n", 1, "first line must be 'WEBVTT'"),
         ("a.vtt", "WEBVTT\n\n00:01.000 --> 00:0x.000\nA\n", 3, "bad cue timing"),
         ("a.vtt", "WEBVTT\n\n00:01.000 -> 00:02.000\nA\n", 3, "expected a cue timing line"),
-        ("a.vtt", "WEBVTT\n\n00:01.000 --> 00:02.000\nA\n00:03.000 --> 00:04.000\nB\n", 5,
-         "missing blank line"),
+        (
+            "a.vtt",
+            "WEBVTT\n\n00:01.000 --> 00:02.000\nA\n00:03.000 --> 00:04.000\nB\n",
+            5,
+            "missing blank line",
+        ),
         ("a.vtt", "WEBVTT\n\n00:05.000 --> 00:02.000\nA\n", 3, "ends before it starts"),
     ],
 )

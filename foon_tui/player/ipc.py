@@ -552,6 +552,7 @@ class MpvClient:
         deliver: Callable[[Any], None]
         throttle: Throttle[Any] | None = None
         if max_rate is None:
+
             def deliver(value: Any) -> None:
                 self._call(callback, value)
         else:
@@ -616,6 +617,7 @@ class MpvClient:
 
     async def load(self, path: str | os.PathLike[str], *, timeout: float = 10.0) -> None:
         """Open a file and wait until mpv has loaded it (or reports why it could not)."""
+
         def loaded_or_failed(event: dict[str, Any]) -> bool:
             name = event.get("event")
             return name == "file-loaded" or (name == "end-file" and event.get("reason") == "error")

@@ -144,8 +144,7 @@ async def wait_for_socket(
             return
         if loop.time() >= deadline:
             raise MpvStartError(
-                f"mpv did not open its IPC socket {path} within {timeout:g} s"
-                + _log_tail(log_path)
+                f"mpv did not open its IPC socket {path} within {timeout:g} s" + _log_tail(log_path)
             )
         await asyncio.sleep(delay)
         delay = min(delay * 2, 0.1)
@@ -231,7 +230,8 @@ class MpvProcess:
                 self._process = await asyncio.create_subprocess_exec(
                     *self.args,
                     stdin=asyncio.subprocess.DEVNULL,
-                    stdout=asyncio.subprocess.DEVNULL,
+                    # Both to the log: mpv prints nothing at all when stdout is /dev/null.
+                    stdout=log_fd,
                     stderr=log_fd,
                     # Own session: the terminal's Ctrl+C/Ctrl+Z go to the TUI, not mpv.
                     start_new_session=True,
@@ -244,6 +244,10 @@ class MpvProcess:
         except BaseException:
             await self.stop()
             raise
+
+    async def wait(self) -> int | None:
+        """Wait for mpv to exit on its own (e.g. the user closed its window)."""
+        return await self._process.wait() if self._process else None
 
     async def stop(self, timeout: float = 3.0) -> int | None:
         """Terminate mpv (kill it if it ignores SIGTERM) and remove the private dir."""
