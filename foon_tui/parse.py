@@ -34,7 +34,6 @@ from .times import Reading, infer_reading, is_assumed, parse_time
 _HEADER = re.compile(r"^#\s*([A-Za-z][\w -]*?)\s*:\s*(.*?)\s*$")
 _ANGLE = re.compile(r"<([^<>]*)>")
 PROVENANCE_KEY = "provenance"
-_BLOCK = re.compile(r"O\d*(?:\t[^\n]*)?\n(?:S\d*(?:\t[^\n]*)?\n)*")
 _THREE_PART = re.compile(r"\d:\d+:\d")
 
 # Nodes are immutable values, so identical lines share one node across every file
@@ -42,7 +41,7 @@ _THREE_PART = re.compile(r"\d:\d+:\d")
 # universal FOON are 4,361 distinct ones). Only lines that parsed cleanly are
 # cached, so a cache hit never skips a diagnostic.
 _STATES: dict[str, State] = {}
-_OBJECTS: dict[str, ObjectNode] = {}  # keyed by the block's text, one "\n" per line
+_OBJECTS: dict[str, ObjectNode] = {}  # keyed by the block's lines, each ending in "\n"
 _MOTIONS: dict[object, Motion] = {}
 _CACHE_LIMIT = 200_000
 
@@ -215,7 +214,6 @@ class _Parser:
         self.lines = [ln.removesuffix("\r") for ln in body.split("\n")]
         if text == "":
             self.lines = []
-        self.body = "".join([ln + "\n" for ln in self.lines])  # every line ends in "\n"
         self.diags: list[Diagnostic] = []
         self.headers: list[Header] = []
         self.layout: list[str] = []
@@ -254,24 +252,11 @@ class _Parser:
         self.motion: Motion | None = None
         self.start_line = 0
         self.motion_line = 0
-        self.last_block: tuple[int, str] | None = None  # the object just read, while it can grow
         # (line, raw) of the O line and S lines of the object being read
         self.obj_block: list[tuple[int, str]] = []
 
     def _error(self, line: int, col: int, code: str, message: str) -> None:
         self.diags.append(Diagnostic(path=self.path, line=line, col=col, code=code, message=message))
-
-    def _reopen_last_block(self) -> None:
-        """An S line after a blank or comment line still belongs to the object above it."""
-        assert self.last_block is not None
-        ln, block = self.last_block
-        self.last_block = None
-        objs = self.outputs if self.motion is not None else self.inputs
-        if objs:
-            objs.pop()
-            self.obj_block = [(ln + i, raw) for i, raw in enumerate(block[:-1].split("\n"))]
-            last = ln + len(self.obj_block) - 1  # its lines are checked again when it is flushed
-            self.diags = [d for d in self.diags if not ln <= d.line <= last]
 
     def _flush_object(self) -> None:
         block = self.obj_block
@@ -326,37 +311,8 @@ class _Parser:
 
     # --- main loop -------------------------------------------------------
     def run(self) -> ParseResult:
-        # Object blocks (an O line and its S lines) are matched whole by a regex and
-        # looked up by their text; only blocks not seen before are split into lines.
-        body = self.body
-        block_at = _BLOCK.match
         state_line, motion_line = self._state_line, self._motion_line
-        pos, ln, end_of_text = 0, 1, len(body)
-        while pos < end_of_text:
-            if body.startswith("O", pos):
-                m = block_at(body, pos)
-                if m is not None:
-                    if self.dialect is None:
-                        self.dialect = "unindexed" if body[pos + 1] in "\t\n" else "indexed"
-                    if not self.open:
-                        self._open_unit(ln)
-                    if self.obj_block:
-                        self._flush_object()
-                    block = m.group()
-                    obj = self._object_cache.get(block)
-                    if obj is None:
-                        self.obj_block = [(ln + i, raw) for i, raw in
-                                          enumerate(block[:-1].split("\n"))]
-                        self._flush_object()
-                    else:
-                        (self.outputs if self.motion is not None else self.inputs).append(obj)
-                    self.last_block = (ln, block)
-                    ln += block.count("\n")
-                    pos = m.end()
-                    continue
-            nl = body.find("\n", pos)
-            raw = body[pos:nl]
-            pos = nl + 1
+        for ln, raw in enumerate(self.lines, start=1):
             kind = raw[:1]
             if kind == "S" or kind == "O" or kind == "M":
                 tab = raw.find("\t")
@@ -366,17 +322,18 @@ class _Parser:
                         self.dialect = "indexed" if len(head) > 1 else "unindexed"
                     if not self.open:
                         self._open_unit(ln)
+                    # Lines are split into fields only when their node is not cached.
                     if kind == "S":
-                        if not self.obj_block and self.last_block is not None:
-                            self._reopen_last_block()
                         if self.obj_block:
                             self.obj_block.append((ln, raw))
                         else:
                             state_line(ln, raw)
+                    elif kind == "O":
+                        if self.obj_block:
+                            self._flush_object()
+                        self.obj_block = [(ln, raw)]
                     else:
-                        self.last_block = None
                         motion_line(ln, raw)
-                    ln += 1
                     continue
             else:
                 head = raw.split("\t", 1)[0]
@@ -391,7 +348,6 @@ class _Parser:
                 self._comment_line(ln, raw)
             else:
                 self._bad_kind(ln, raw, head.strip())
-            ln += 1
         self._close_unit(len(self.lines))
         sub = Subgraph.model_construct(
             dialect=self.dialect or "indexed",
