@@ -178,8 +178,13 @@ class MpvProcess:
         pause: bool = True,
         force_window: bool = True,
         extra_args: Sequence[str] = (),
+        lifeline: bool = False,
     ) -> None:
         self._binary = mpv
+        # lifeline: mpv reads a pipe whose other end only we hold (--input-ipc-client),
+        # and quits when it closes, so it cannot outlive us even after a SIGKILL/SIGHUP.
+        self._lifeline = lifeline
+        self._lifeline_fd: int | None = None
         self._requested_socket = Path(socket_path) if socket_path is not None else None
         self._options: dict[str, Any] = {
             "headless": headless,
@@ -224,7 +229,13 @@ class MpvProcess:
                     f"something is already listening on {self.socket_path}; "
                     "attach to it instead of starting another mpv"
                 )
-            self.args = [binary, *mpv_args(self.socket_path, file=file, **self._options)]
+            options = dict(self._options)
+            read_end: int | None = None
+            if self._lifeline:
+                read_end, self._lifeline_fd = os.pipe()
+                options["extra_args"] = (f"--input-ipc-client=fd://{read_end}",
+                                         *options["extra_args"])
+            self.args = [binary, *mpv_args(self.socket_path, file=file, **options)]
             log_fd = os.open(self.log_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
             try:
                 self._process = await asyncio.create_subprocess_exec(
@@ -235,9 +246,12 @@ class MpvProcess:
                     stderr=log_fd,
                     # Own session: the terminal's Ctrl+C/Ctrl+Z go to the TUI, not mpv.
                     start_new_session=True,
+                    pass_fds=(read_end,) if read_end is not None else (),
                 )
             finally:
                 os.close(log_fd)  # the child holds its own copy
+                if read_end is not None:
+                    os.close(read_end)
             await wait_for_socket(
                 self.socket_path, timeout=timeout, process=self._process, log_path=self.log_path
             )
@@ -262,6 +276,9 @@ class MpvProcess:
                 with contextlib.suppress(ProcessLookupError):
                     process.kill()
                 await process.wait()
+        if self._lifeline_fd is not None:
+            os.close(self._lifeline_fd)
+            self._lifeline_fd = None
         if self.private_dir is not None:
             shutil.rmtree(self.private_dir, ignore_errors=True)
             self.private_dir = None

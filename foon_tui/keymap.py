@@ -1,0 +1,170 @@
+"""Every key binding of the app, as data.
+
+Each :class:`KeySpec` becomes a Textual ``Binding`` with a stable ``id``; the
+``[keys]`` table of ``foon.toml`` remaps them by id through ``App.set_keymap``
+(``save = "ctrl+s,f10"``). The help screen and the command palette are built
+from the same lists, so a remapped key shows everywhere.
+
+Editor keys are ``alt`` chords with priority: they must work while the cursor is
+in a text field, where plain letters are typed. Global keys are ``ctrl`` chords
+and function keys, which text fields do not use. Other panes (the video pane)
+add their own groups with :func:`register`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from textual.binding import Binding
+
+
+@dataclass(frozen=True)
+class KeySpec:
+    id: str  # the name used in foon.toml's [keys]
+    keys: str  # default keys, comma-separated
+    action: str  # the Textual action it runs
+    description: str  # short, for the footer
+    help: str  # one line, for the help screen and the command palette
+    show: bool = True  # shown in the footer
+    priority: bool = False
+    palette: bool = True  # offered in the command palette
+
+
+APP: list[KeySpec] = [
+    KeySpec("quit", "ctrl+q", "quit", "Quit", "Quit (asks first when edits are unsaved)",
+            priority=True),
+    KeySpec("help", "f1", "help", "Help", "Show every key and what the focused pane does",
+            priority=True),
+    KeySpec("save", "ctrl+s", "save", "Save",
+            "Apply the unit being edited and save the file atomically, then merge it",
+            priority=True),
+    KeySpec("undo", "ctrl+z", "undo", "Undo", "Undo the last change to the file's units",
+            show=False, priority=True),
+    KeySpec("redo", "ctrl+y", "redo", "Redo", "Redo the change just undone",
+            show=False, priority=True),
+    KeySpec("open-file", "ctrl+o", "open_file", "Open", "Open or switch to a subgraph file",
+            priority=True),
+    KeySpec("new-file", "ctrl+t", "new_file", "New file", "Create a new subgraph file",
+            show=False, priority=True),
+    KeySpec("new-unit", "ctrl+n", "new_unit", "New unit",
+            "Start a new unit after the selected one", priority=True),
+    KeySpec("from-previous", "alt+p", "from_previous", "Chain",
+            "Start a new unit from the previous unit's outputs (annotators chain units)",
+            priority=True),
+    KeySpec("apply-unit", "ctrl+r", "apply_unit", "Apply",
+            "Put the unit being edited into the file (undoable; not yet saved)",
+            priority=True),
+    KeySpec("run-search", "f5", "run_search", "Search",
+            "Search the universal FOON for the goal in the search pane", priority=True),
+    KeySpec("focus-units", "f2", "focus_pane('units')", "Units", "Go to the unit list",
+            show=False, priority=True),
+    KeySpec("focus-editor", "f3", "focus_pane('editor')", "Editor", "Go to the unit editor",
+            show=False, priority=True),
+    KeySpec("focus-search", "f4", "focus_pane('search')", "Goal", "Go to the search pane",
+            show=False, priority=True),
+    KeySpec("focus-universal", "f6", "focus_pane('universal')", "Universal",
+            "Go to the universal FOON pane", show=False, priority=True),
+    KeySpec("toggle-units", "ctrl+b", "toggle_pane('units')", "Units pane",
+            "Show or hide the unit list", show=False, priority=True),
+    KeySpec("toggle-side", "ctrl+g", "toggle_pane('side')", "Side pane",
+            "Show or hide the universal and search panes", show=False, priority=True),
+    KeySpec("toggle-raw", "f9", "toggle_pane('raw')", "Raw text",
+            "Show or hide the raw-text view of the unit", show=False, priority=True),
+    KeySpec("shrink-pane", "f7", "resize_pane(-4)", "Narrower",
+            "Make the focused side pane narrower", show=False, priority=True),
+    KeySpec("grow-pane", "f8", "resize_pane(4)", "Wider",
+            "Make the focused side pane wider", show=False, priority=True),
+]
+
+EDITOR: list[KeySpec] = [
+    KeySpec("add-input", "alt+i", "add_object('in')", "+Input", "Add an input object",
+            priority=True),
+    KeySpec("add-output", "alt+o", "add_object('out')", "+Output", "Add an output object",
+            priority=True),
+    KeySpec("add-state", "alt+s", "add_state", "+State",
+            "Add a state to the object under the cursor", priority=True),
+    KeySpec("duplicate-object", "alt+d", "duplicate_object", "Duplicate",
+            "Duplicate the object under the cursor (inputs: as an output)", priority=True),
+    KeySpec("remove-row", "alt+x", "remove_row", "Remove",
+            "Remove the state or object under the cursor", show=False, priority=True),
+    KeySpec("toggle-moved", "alt+m", "toggle_moved", "Moved",
+            "Toggle the motion flag (0/1) of the object under the cursor", show=False,
+            priority=True),
+    KeySpec("revert-unit", "alt+r", "revert", "Revert",
+            "Throw away the edits to this unit since it was last applied", show=False,
+            priority=True),
+]
+
+UNITS: list[KeySpec] = [
+    KeySpec("edit-unit", "enter", "edit_selected", "Edit", "Edit the selected unit",
+            palette=False),
+    KeySpec("delete-unit", "delete", "delete_selected", "Delete",
+            "Delete the selected unit (undoable)"),
+    KeySpec("move-unit-up", "alt+up", "move_selected(-1)", "Up", "Move the selected unit up",
+            show=False),
+    KeySpec("move-unit-down", "alt+down", "move_selected(1)", "Down",
+            "Move the selected unit down", show=False),
+]
+
+COMPLETION: list[KeySpec] = [
+    KeySpec("complete-next", "down", "complete_move(1)", "Next", "Next suggestion",
+            show=False, palette=False),
+    KeySpec("complete-previous", "up", "complete_move(-1)", "Previous", "Previous suggestion",
+            show=False, palette=False),
+    KeySpec("complete-accept", "tab", "complete_accept", "Accept",
+            "Take the highlighted suggestion", show=False, palette=False),
+    KeySpec("complete-close", "escape", "complete_close", "Close",
+            "Close the suggestions", show=False, palette=False),
+]
+
+GROUPS: dict[str, list[KeySpec]] = {
+    "App": APP,
+    "Editor": EDITOR,
+    "Units": UNITS,
+    "Suggestions": COMPLETION,
+}
+
+
+def register(group: str, specs: list[KeySpec]) -> None:
+    """Add a pane's keys (e.g. the video pane's) to the help screen and palette."""
+    GROUPS.setdefault(group, [])
+    known = {s.id for s in GROUPS[group]}
+    GROUPS[group].extend(s for s in specs if s.id not in known)
+
+
+def bindings(specs: list[KeySpec]) -> list[Binding]:
+    return [Binding(s.keys, s.action, s.description, show=s.show, priority=s.priority,
+                    id=s.id, tooltip=s.help) for s in specs]
+
+
+def all_specs() -> list[tuple[str, KeySpec]]:
+    return [(group, s) for group, specs in GROUPS.items() for s in specs]
+
+
+def spec(binding_id: str) -> KeySpec | None:
+    for _, s in all_specs():
+        if s.id == binding_id:
+            return s
+    return None
+
+
+def check_keymap(keys: dict[str, str]) -> tuple[dict[str, str], list[str]]:
+    """The remapping to apply and a warning per unknown id or empty key."""
+    known = {s.id for _, s in all_specs()}
+    keymap: dict[str, str] = {}
+    warnings: list[str] = []
+    for ident, value in keys.items():
+        if ident not in known:
+            warnings.append(f"foon.toml [keys]: unknown binding id '{ident}' "
+                            f"(see the help screen, F1, for every id)")
+            continue
+        value = ",".join(k.strip() for k in str(value).split(",") if k.strip())
+        if not value:
+            warnings.append(f"foon.toml [keys]: '{ident}' has no key")
+            continue
+        keymap[ident] = value
+    return keymap, warnings
+
+
+def effective_keys(spec: KeySpec, keymap: dict[str, str]) -> str:
+    return keymap.get(spec.id, spec.keys)

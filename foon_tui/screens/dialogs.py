@@ -1,0 +1,90 @@
+"""Questions the app must ask: a file changed on disk, restore the journal, quit."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.screen import ModalScreen
+from textual.widgets import Button, Static
+
+
+class Choice(ModalScreen[str]):
+    """A question with buttons; each button's id (after 'choice-') is the answer."""
+
+    BINDINGS: ClassVar = [Binding("escape", "choose('cancel')", "Cancel", id="dialog-cancel")]
+
+    def __init__(self, title: str, body: Text | str, choices: list[tuple[str, str, str]],
+                 *, dialog_id: str) -> None:
+        """``choices``: (answer, label, variant) in order; the first gets the focus."""
+        super().__init__(id=dialog_id)
+        self.title_text = title
+        self.body = body
+        self.choices = choices
+
+    def compose(self) -> ComposeResult:
+        with Vertical(classes="dialog"):
+            yield Static(Text(self.title_text, style="bold"), classes="dialog-title")
+            yield Static(self.body, classes="dialog-body")
+            with Horizontal(classes="buttons"):
+                for answer, label, variant in self.choices:
+                    yield Button(label, variant=variant, id=f"choice-{answer}")
+
+    def on_mount(self) -> None:
+        self.query(Button).first().focus()
+
+    @on(Button.Pressed)
+    def _pressed(self, event: Button.Pressed) -> None:
+        self.dismiss((event.button.id or "choice-cancel").removeprefix("choice-"))
+
+    def action_choose(self, answer: str) -> None:
+        self.dismiss(answer)
+
+
+def conflict_dialog(display: str, copy_name: str) -> Choice:
+    body = Text()
+    body.append(f"{display} changed on disk after it was opened ")
+    body.append("(another annotator, a git pull…). ")
+    body.append("Nothing has been written.\n\n")
+    body.append("Keep both", style="bold")
+    body.append(f": save your version as {copy_name} and reload theirs.\n")
+    body.append("Reload", style="bold")
+    body.append(": throw away your edits and read the file again.\n")
+    body.append("Overwrite", style="bold")
+    body.append(": replace their version with yours.")
+    return Choice("File changed on disk", body, [
+        ("keep-both", "Keep both", "primary"),
+        ("reload", "Reload", "warning"),
+        ("overwrite", "Overwrite", "error"),
+        ("cancel", "Cancel", "default"),
+    ], dialog_id="conflict-dialog")
+
+
+def restore_dialog(entries) -> Choice:
+    body = Text("The app stopped with edits that were never saved:\n\n")
+    for e in entries:
+        body.append(f"  {e.display}", style="bold")
+        what = "edited file" if e.text is not None else ""
+        if e.draft is not None:
+            what = f"{what} + unit in the editor" if what else "unit in the editor"
+        body.append(f"  {what}, {e.when}\n", style="dim")
+    body.append("\nRestore them (nothing is saved until you save), or discard them?")
+    return Choice("Restore unsaved edits?", body, [
+        ("restore", "Restore", "primary"),
+        ("discard", "Discard", "error"),
+    ], dialog_id="restore-dialog")
+
+
+def quit_dialog(names: list[str]) -> Choice:
+    body = Text("Unsaved edits in:\n")
+    for n in names:
+        body.append(f"  {n}\n", style="bold")
+    return Choice("Quit?", body, [
+        ("save", "Save and quit", "primary"),
+        ("discard", "Discard and quit", "warning"),
+        ("cancel", "Cancel", "default"),
+    ], dialog_id="quit-dialog")

@@ -1,0 +1,86 @@
+"""Which kitchen, utensil and motion-rate files a search uses, and loading them.
+
+A table left out on the command line is looked for beside the FOON: in the folder of
+each FOON file (or in each FOON folder) given, in order, as ``kitchen.json``,
+``utensils.txt`` and ``motion.txt`` (or ``motions.txt``). When none is there, the
+bundled demo defaults in the repository's ``data/`` folder are used.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..model import KitchenItem, MotionRates
+
+DATA_DIR = Path(__file__).resolve().parent.parent.parent / "data"
+NAMES = {
+    "kitchen": ("kitchen.json",),
+    "utensils": ("utensils.txt",),
+    "motions": ("motion.txt", "motions.txt"),
+}
+
+
+@dataclass(frozen=True)
+class TablePaths:
+    kitchen: Path
+    utensils: Path
+    motions: Path
+    origin: dict[str, str]  # table -> "given", "beside the FOON" or "bundled default"
+
+    def describe(self) -> list[str]:
+        return [f"{name}: {getattr(self, name)} ({self.origin[name]})" for name in NAMES]
+
+
+@dataclass(frozen=True)
+class Tables:
+    kitchen: list[KitchenItem]
+    utensils: list[str]
+    rates: MotionRates
+    paths: TablePaths
+
+
+class MissingTable(Exception):
+    """No file given, none beside the FOON and no bundled default."""
+
+
+def _beside(foon_paths: Sequence[str | Path], names: tuple[str, ...]) -> Path | None:
+    for raw in foon_paths:
+        p = Path(raw)
+        folder = p if p.is_dir() else p.parent
+        for name in names:
+            candidate = folder / name
+            if candidate.is_file():
+                return candidate
+    return None
+
+
+def resolve_tables(foon_paths: Sequence[str | Path], kitchen: str | None = None,
+                   utensils: str | None = None, motions: str | None = None) -> TablePaths:
+    given = {"kitchen": kitchen, "utensils": utensils, "motions": motions}
+    found: dict[str, Path] = {}
+    origin: dict[str, str] = {}
+    for name, names in NAMES.items():
+        if given[name]:
+            found[name], origin[name] = Path(given[name]), "given"
+            continue
+        beside = _beside(foon_paths, names)
+        if beside is not None:
+            found[name], origin[name] = beside, "beside the FOON"
+            continue
+        default = DATA_DIR / names[0]
+        if not default.is_file():
+            flag = "--motions" if name == "motions" else f"--{name}"
+            raise MissingTable(f"no {name} file: none given ({flag}), no {names[0]} beside "
+                               f"the FOON and no bundled default at {default}")
+        found[name], origin[name] = default, "bundled default"
+    return TablePaths(found["kitchen"], found["utensils"], found["motions"], origin)
+
+
+def load_tables(paths: TablePaths) -> Tables:
+    """Read the three tables; raises :class:`~foon_tui.tables.TableError` on bad input."""
+    from ..tables import load_motion_rates, load_object_list, load_utensils
+
+    return Tables(load_object_list(paths.kitchen), load_utensils(paths.utensils),
+                  load_motion_rates(paths.motions), paths)

@@ -1,0 +1,137 @@
+"""The result of a search as pydantic models; ``to_json()`` is the CLI's JSON contract."""
+
+from __future__ import annotations
+
+import gc
+from functools import cached_property
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, computed_field
+
+from ..model import FunctionalUnit, Subgraph
+from .identity import Identity, View
+
+
+class Obj(BaseModel):
+    """An object as search sees it: plain states only, ingredients, container."""
+
+    model_config = ConfigDict(frozen=True)
+
+    label: str
+    states: list[str] = Field(default_factory=list)
+    ingredients: list[str] = Field(default_factory=list)
+    container: str | None = None
+
+    @classmethod
+    def of_view(cls, v: View) -> Obj:
+        return cls(label=v.identity.label, states=list(v.states),
+                   ingredients=list(v.ingredients), container=v.identity.container)
+
+    @classmethod
+    def of_identity(cls, i: Identity) -> Obj:
+        return cls(label=i.label, states=sorted(i.states), ingredients=list(i.ingredients),
+                   container=i.container)
+
+    def describe(self) -> str:
+        """``label (state, state; ingredients: a, b; in container)`` for people."""
+        parts = [", ".join(self.states)] if self.states else []
+        if self.ingredients:
+            parts.append("with " + ", ".join(self.ingredients))
+        if self.container:
+            parts.append(f"in {self.container}")
+        return f"{self.label} ({'; '.join(parts)})" if parts else self.label
+
+
+class Source(BaseModel):
+    """Where the unit was written, and whether it can run where it stands."""
+
+    model_config = ConfigDict(frozen=True)
+
+    file: str | None = None
+    line: int | None = None
+    video: str | None = None
+    unmet: list[Obj] = Field(
+        default_factory=list,
+        description="Inputs that neither the kitchen nor an earlier step provides: the tree "
+        "has no executable order here (e.g. a unit that consumes its own output).")
+
+
+class Step(BaseModel):
+    """One unit of the tree (steps are shared between results: they are frozen)."""
+
+    model_config = ConfigDict(frozen=True)
+
+    motion: str
+    success_rate: float | None = Field(description="From the motion table; null when unknown.")
+    inputs: list[Obj]
+    outputs: list[Obj]
+    source: Source
+
+
+class SearchResult(BaseModel):
+    """A task tree and its figures. ``to_json()`` gives the CLI's JSON contract.
+
+    The steps (``units``) are built from the tree on first access, so that callers who
+    only need the figures (``foon compare``) do not pay for them.
+    """
+
+    goal: Obj
+    algorithm: str
+    found: bool
+    unit_count: int
+    depth: int = Field(description="Units on the longest chain from the goal to a leaf.")
+    average_success_rate: float | None = Field(
+        description="Mean success rate of the units whose motion has a known rate.")
+    expanded: int = Field(description="Objects whose producers the search looked up "
+                          "(for ids: over all depth limits).")
+    missing: list[Obj] = Field(description="Objects neither in the kitchen nor producible.")
+    seconds: float
+
+    # (unit number, numbers of its unmet inputs) in step order, and what turns them into
+    # models: set by the search.
+    _plan: tuple[tuple[int, tuple[int, ...]], ...] = PrivateAttr(default=())
+    _presenter: Any = PrivateAttr(default=None)
+
+    @computed_field(description="The steps, in an order a robot can execute, leaves first.")
+    @cached_property
+    def units(self) -> list[Step]:
+        if self._presenter is None:
+            return []
+        step = self._presenter.step
+        was_enabled = gc.isenabled()
+        gc.disable()  # many small models and no cycles: see search()
+        try:
+            return [step(u, unmet) for u, unmet in self._plan]
+        finally:
+            if was_enabled:
+                gc.enable()
+
+    @property
+    def functional_units(self) -> tuple[FunctionalUnit, ...]:
+        """The tree's units as stored in the universal FOON, in step order."""
+        if self._presenter is None:
+            return ()
+        units = self._presenter.units
+        return tuple(units[u] for u, _ in self._plan)
+
+    @property
+    def unknown_motions(self) -> list[str]:
+        return list(dict.fromkeys(s.motion for s in self.units if s.success_rate is None))
+
+    @property
+    def blocked_steps(self) -> list[int]:
+        """1-based numbers of the steps that cannot run where they stand."""
+        return [n for n, (_, unmet) in enumerate(self._plan, 1) if unmet]
+
+    def to_json(self) -> dict:
+        """The JSON contract, keys in its order."""
+        d = self.model_dump(mode="json")
+        return {k: d[k] for k in CONTRACT_KEYS}
+
+    def subgraph(self, dialect: str = "unindexed") -> Subgraph:
+        """The tree as a FOON file (units in step order), for ``write.write_text``."""
+        return Subgraph(dialect=dialect, units=self.functional_units)
+
+
+CONTRACT_KEYS = ("goal", "algorithm", "found", "units", "unit_count", "depth",
+                 "average_success_rate", "expanded", "missing", "seconds")

@@ -1,0 +1,256 @@
+"""Autocomplete from the universal FOON's vocabulary: fuzzy, most frequent first.
+
+:func:`rank` orders candidates in tiers (exact, prefix, word prefix, substring,
+fuzzy) and, within a tier, by how often the universal FOON uses them. A
+:class:`CompletingInput` shows the ranked list in the one :class:`SuggestionList`
+of its screen, drawn over the form under the field; Down/Up move, Tab or Enter
+takes a suggestion, Escape closes the list. The list never takes the focus, so
+typing goes on in the field.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+
+from rapidfuzz import fuzz, process
+from rich.text import Text
+from textual import events
+from textual.widgets import Input, OptionList
+from textual.widgets.option_list import Option
+
+from ...keymap import COMPLETION, bindings
+
+LIMIT = 8
+
+
+def rank(query: str, counts: Mapping[str, int], limit: int = LIMIT,
+         first: Iterable[str] = ()) -> list[str]:
+    """Candidates for ``query``; ``first`` (e.g. the open file's outputs) lead each tier."""
+    boosted = {c: n for n, c in enumerate(first)}
+    q = query.strip().lower()
+
+    def order(c: str) -> tuple:
+        return (boosted.get(c, len(boosted)), -counts.get(c, 0), c)
+
+    if not q:
+        return sorted(counts, key=order)[:limit]
+    tiers: list[list[str]] = [[], [], [], []]
+    for c in counts:
+        lc = c.lower()
+        if lc == q:
+            tiers[0].append(c)
+        elif lc.startswith(q):
+            tiers[1].append(c)
+        elif any(w.startswith(q) for w in lc.split()):
+            tiers[2].append(c)
+        elif q in lc:
+            tiers[3].append(c)
+    out: list[str] = []
+    for tier in tiers:
+        out.extend(sorted(tier, key=order))
+        if len(out) >= limit:
+            return out[:limit]
+    taken = set(out)
+    rest = [c for c in counts if c not in taken]
+    if rest and len(q) >= 2:
+        hits = process.extract(q, [c.lower() for c in rest], scorer=fuzz.WRatio,
+                               score_cutoff=72, limit=limit * 3)
+        fuzzy = [(rest[i], score) for _, score, i in hits]
+        fuzzy.sort(key=lambda cs: (-round(cs[1] / 10), *order(cs[0])))
+        out.extend(c for c, _ in fuzzy)
+    return out[:limit]
+
+
+class SuggestionList(OptionList, can_focus=False):
+    """The drop-down under the field being completed (one per screen)."""
+
+    DEFAULT_CSS = """
+    SuggestionList {
+        overlay: screen;
+        position: absolute;
+        display: none;
+        width: 40;
+        height: auto;
+        max-height: 10;
+        border: round $accent;
+        background: $surface;
+        padding: 0;
+    }
+    """
+
+    owner: CompletingInput | None = None
+
+    def show_for(self, owner: CompletingInput, items: list[str], counts: Mapping[str, int]) -> None:
+        self.owner = owner
+        if not items:
+            self.hide()
+            return
+        if items != getattr(self, "_items", None):
+            self.set_options(
+                Option(Text.assemble((c, "bold"),
+                                     (f"  {counts[c]}" if counts.get(c) else "", "dim")),
+                       id=f"s{i}")
+                for i, c in enumerate(items)
+            )
+            self._items = items
+        self.highlighted = 0
+        region = owner.region
+        screen_h = self.screen.size.height if self.screen else 24
+        width = max(24, min(60, max(len(c) for c in items) + 8))
+        height = min(len(items), 8) + 2
+        y = region.bottom
+        if y + height > screen_h - 1:
+            y = max(0, region.y - height)
+        x = max(0, min(region.x, (self.screen.size.width if self.screen else 80) - width))
+        if getattr(self, "_geometry", None) != (x, y, width):
+            self._geometry = (x, y, width)
+            self.styles.width = width
+            self.styles.offset = (x, y)
+        if not self.display:
+            self.display = True
+
+    def hide(self) -> None:
+        if self.display:
+            self.display = False
+        self.owner = None
+
+    @property
+    def open(self) -> bool:
+        return bool(self.display) and self.owner is not None
+
+    def current(self) -> str | None:
+        if self.highlighted is None or not getattr(self, "_items", None):
+            return None
+        return self._items[self.highlighted]
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        if self.owner is not None:
+            self.owner.accept(self._items[event.option_index])
+
+
+# A source gives (counts, boosted-first) for a completion kind.
+Source = Callable[[str], tuple[Mapping[str, int], list[str]]]
+
+
+class QuietInput(Input):
+    """An input that follows the app's cursor-blink setting (tests freeze it)."""
+
+    def on_mount(self) -> None:
+        self.cursor_blink = getattr(self.app, "cursor_blink_enabled", True)
+
+
+class CompletingInput(QuietInput):
+    """An input that completes from a vocabulary ``kind`` ('labels', 'states', 'motions',
+    'relation' or 'goal'); the app supplies the candidates through ``source``."""
+
+    BINDINGS = bindings(COMPLETION)
+
+    def __init__(self, *args, kind: str = "labels", source: Source | None = None,
+                 **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.kind = kind
+        self.source = source
+        self._suppress = False
+
+    # --- the drop-down -------------------------------------------------------
+    @property
+    def suggestions(self) -> SuggestionList | None:
+        if not self.is_mounted:
+            return None
+        found = self.screen.query(SuggestionList)
+        return found.first() if found else None
+
+    def _token(self) -> tuple[int, int]:
+        """The span of the text being completed (for a relation: the item at the cursor)."""
+        if self.kind != "relation":
+            return 0, len(self.value)
+        text, cur = self.value, self.cursor_position
+        start = max(text.rfind(ch, 0, cur) for ch in "[{,") + 1
+        return start, cur
+
+    def refresh_suggestions(self) -> None:
+        box = self.suggestions
+        if box is None or self.source is None or not self.has_focus:
+            return
+        counts, first = self.source(self.kind)
+        a, b = self._token()
+        query = self.value[a:b]
+        items = rank(query, counts, first=first)
+        if len(items) == 1 and items[0] == query.strip():
+            items = []  # nothing to offer beyond what is typed
+        box.show_for(self, items, counts)
+
+    def close_suggestions(self) -> None:
+        box = self.suggestions
+        if box is not None and box.owner is self:
+            box.hide()
+
+    def accept(self, choice: str) -> None:
+        a, b = self._token()
+        text = self.value
+        if self.kind == "relation":
+            opener = text[a - 1] if a > 0 else ""
+            if not opener:
+                text, a, b, opener = "[" + text, 1, b + 1, "["
+            closer = "]" if opener in "[," and "{" not in text[:a] else "}"
+            tail = text[b:]
+            if closer not in tail:
+                tail = closer + tail
+            self.set_quietly(text[:a] + choice + tail)
+            self.cursor_position = a + len(choice)
+        else:
+            self.set_quietly(choice)
+            self.cursor_position = len(choice)
+        self.close_suggestions()
+
+    # --- keys ---------------------------------------------------------------
+    def _open_list(self) -> SuggestionList | None:
+        box = self.suggestions
+        return box if box is not None and box.owner is self and box.display else None
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action in ("complete_accept", "complete_close"):
+            return self._open_list() is not None  # else Tab moves on, Escape goes up
+        return super().check_action(action, parameters)
+
+    def action_complete_move(self, delta: int) -> None:
+        box = self._open_list()
+        if box is None:
+            self.refresh_suggestions()
+            return
+        if box.option_count:
+            box.highlighted = ((box.highlighted or 0) + delta) % box.option_count
+
+    def action_complete_accept(self) -> None:
+        box = self._open_list()
+        if box is not None and (choice := box.current()) is not None:
+            self.accept(choice)
+
+    def action_complete_close(self) -> None:
+        self.close_suggestions()
+
+    async def action_submit(self) -> None:
+        box = self._open_list()
+        if box is not None and (choice := box.current()) is not None:
+            self.accept(choice)
+            return
+        await super().action_submit()
+
+    # --- events -------------------------------------------------------------
+    def _on_blur(self, event: events.Blur) -> None:
+        self.close_suggestions()
+        super()._on_blur(event)
+
+    def _watch_value(self, value: str) -> None:
+        super()._watch_value(value)
+        # Typing opens the list; a value set by code (loading a unit) does not.
+        if self.has_focus and not self._suppress:
+            self.call_later(self.refresh_suggestions)  # after the cursor has moved
+
+    def set_quietly(self, value: str) -> None:
+        self._suppress = True
+        try:
+            self.value = value
+        finally:
+            self._suppress = False

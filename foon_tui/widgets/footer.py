@@ -1,0 +1,30 @@
+"""A footer that rebuilds only when the keys it shows change.
+
+Textual's Footer recomposes on every focus change; moving between the fields of
+the unit editor does not change the keys shown, and rebuilding them each time
+costs a full layout of the screen (noticeable over ssh).
+"""
+
+from __future__ import annotations
+
+from textual.screen import Screen
+from textual.widgets import Footer
+
+
+class QuietFooter(Footer):
+    _shown: tuple | None = None
+
+    def _signature(self, screen: Screen) -> tuple:
+        return tuple(
+            (binding.key, binding.description, enabled, binding.action)
+            for (_, binding, enabled, _tip) in screen.active_bindings.values()
+            if binding.show
+        )
+
+    def bindings_changed(self, screen: Screen) -> None:
+        if self.is_attached and screen is self.screen and screen.app.app_focus:
+            signature = self._signature(screen)
+            if signature == self._shown and self._bindings_ready:
+                return
+            self._shown = signature
+        super().bindings_changed(screen)

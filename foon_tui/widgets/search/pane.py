@@ -1,0 +1,147 @@
+"""The search pane: pick a goal, an algorithm and a kitchen; show the task tree.
+
+The goal completes fuzzily over the universal FOON's objects, the outputs of the
+open file first. The app runs the search in a worker thread and hands the
+:class:`~foon_tui.search.SearchResult` to :meth:`SearchPane.show_result`.
+"""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical
+from textual.widgets import Input, OptionList, Select, Static
+from textual.widgets.option_list import Option
+
+from ...messages import SearchRequested, ShowProvenance
+from ..editor.completion import CompletingInput
+
+ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")
+
+
+class GoalInput(CompletingInput):
+    """Enter takes the highlighted suggestion; Enter again runs the search."""
+
+
+def _rate(r: float | None) -> str:
+    return "  ?" if r is None else f"{r:.2f}"
+
+
+class SearchPane(Vertical):
+    HELP = """\
+**Search.** Type a goal (it completes over the universal FOON's objects, the
+outputs of the open file first), pick the algorithm and the kitchen, then
+**Enter** or **F5**. The search runs in the background; the task tree lists each
+step with its motion's success rate. Selecting a step shows where its unit came
+from. A unit saved a moment ago is searched too.
+"""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self.result = None
+
+    def compose(self) -> ComposeResult:
+        yield Static("Search", classes="pane-title")
+        yield GoalInput(placeholder="goal object", kind="goal", source=self._source,
+                        id="goal", compact=True)
+        with Horizontal(id="search-options"):
+            yield Select([(a, a) for a in ALGORITHMS], value="bfs", allow_blank=False,
+                         id="algorithm", compact=True)
+            yield Select([], id="kitchen", compact=True, prompt="kitchen")
+        yield Static(Text("Enter or F5 runs the search", style="dim"), id="search-summary")
+        yield OptionList(id="steps")
+
+    def _source(self, kind: str):
+        app = self.app
+        return app.completion_source(kind) if hasattr(app, "completion_source") else ({}, [])
+
+    # --- inputs ------------------------------------------------------------------
+    @property
+    def goal_text(self) -> str:
+        return self.query_one("#goal", GoalInput).value.strip()
+
+    def set_goal(self, text: str) -> None:
+        self.query_one("#goal", GoalInput).set_quietly(text)
+
+    @property
+    def algorithm(self) -> str:
+        v = self.query_one("#algorithm", Select).value
+        return v if isinstance(v, str) else "bfs"
+
+    @algorithm.setter
+    def algorithm(self, value: str) -> None:
+        self.query_one("#algorithm", Select).value = value
+
+    @property
+    def kitchen(self) -> str | None:
+        v = self.query_one("#kitchen", Select).value
+        return v if isinstance(v, str) else None
+
+    @kitchen.setter
+    def kitchen(self, value: str) -> None:
+        self.query_one("#kitchen", Select).value = value
+
+    def set_kitchens(self, names: list[str]) -> None:
+        sel = self.query_one("#kitchen", Select)
+        current = self.kitchen
+        sel.set_options([(n, n) for n in names])
+        if names:
+            sel.value = current if current in names else names[0]
+
+    # --- results -----------------------------------------------------------------
+    def show_running(self, goal: str) -> None:
+        self.query_one("#search-summary", Static).update(
+            Text(f"Searching for {goal}…", style="italic"))
+
+    def show_error(self, message: str) -> None:
+        self.result = None
+        self.query_one("#steps", OptionList).clear_options()
+        self.query_one("#search-summary", Static).update(Text(message, style="bold red"))
+
+    def show_result(self, result) -> None:
+        self.result = result
+        steps = self.query_one("#steps", OptionList)
+        summary = Text()
+        if result.found:
+            summary.append("✓ found ", style="bold green")
+            avg = result.average_success_rate
+            summary.append(f"{result.unit_count} units · depth {result.depth} · "
+                           f"avg success {'?' if avg is None else f'{avg:.3f}'} · "
+                           f"{result.expanded} expanded · {result.seconds * 1000:.1f} ms")
+            if result.unknown_motions:
+                summary.append(f"\nno rate for: {', '.join(result.unknown_motions)}",
+                               style="yellow")
+        else:
+            summary.append("✗ not found", style="bold red")
+            summary.append(f" · {result.expanded} expanded · {result.seconds * 1000:.1f} ms")
+            if result.missing:
+                summary.append("\nmissing: ", style="bold")
+                summary.append("; ".join(m.describe() for m in result.missing))
+        self.query_one("#search-summary", Static).update(summary)
+        options = []
+        for n, step in enumerate(result.units, 1):
+            t = Text(no_wrap=True, overflow="ellipsis")
+            t.append(f"{n:>2} ", style="dim")
+            t.append(step.motion, style="bold")
+            t.append(f" {_rate(step.success_rate)}", style="cyan")
+            if step.source.unmet:
+                t.append(" ⚠", style="yellow")
+            t.append("\n   " + ", ".join(o.describe() for o in step.inputs), style="")
+            t.append(" → ", style="dim")
+            t.append(", ".join(o.describe() for o in step.outputs))
+            options.append(Option(t, id=f"step{n}"))
+        steps.set_options(options)
+
+    @on(OptionList.OptionHighlighted, "#steps")
+    def _step(self, event: OptionList.OptionHighlighted) -> None:
+        event.stop()
+        units = self.result.functional_units if self.result is not None else ()
+        i = event.option_index
+        if i < len(units):
+            self.post_message(ShowProvenance(units[i], f"step {i + 1}"))
+
+    @on(Input.Submitted, "#goal")
+    def _submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        self.post_message(SearchRequested())
