@@ -32,7 +32,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
 from foon_tui.files import load
-from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, search
+from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, prepare_kitchen, search
 from foon_tui.search.identity import Identity
 from foon_tui.tables import (
     load_motion_rates,
@@ -43,16 +43,24 @@ from foon_tui.tables import (
 
 
 def timed(fn, runs: int, setup=None) -> tuple[float, float, object]:
-    """(median ms, min ms, last result) over ``runs`` runs."""
-    times = []
+    """(median ms, min ms, last result) over ``runs`` runs, wall clock."""
+    med, best, out, _ = timed_cpu(fn, runs, setup)
+    return med, best, out
+
+
+def timed_cpu(fn, runs: int, setup=None) -> tuple[float, float, object, float]:
+    """(median wall ms, min wall ms, last result, min CPU ms of this process)."""
+    times, cpus = [], []
     out = None
     for _ in range(runs):
         arg = setup() if setup else None
         gc.collect()
+        c = time.process_time()
         t = time.perf_counter()
         out = fn(arg) if setup else fn()
         times.append((time.perf_counter() - t) * 1000)
-    return statistics.median(times), min(times), out
+        cpus.append((time.process_time() - c) * 1000)
+    return statistics.median(times), min(times), out, min(cpus)
 
 
 def row(name: str, med: float, best: float, extra: str = "") -> None:
@@ -154,23 +162,23 @@ def _one_size(n: int, tmp: str, runs: int) -> dict[str, float]:
     text, kitchen_json, goals, feast = synthetic(n)
     path = Path(tmp) / f"synthetic-{n}.txt"
     path.write_text(text)
-    t = time.perf_counter()
+    c = time.process_time()
     index, _, _ = load([path])
-    t_load = (time.perf_counter() - t) * 1000
-    t = time.perf_counter()
+    t_load = (time.process_time() - c) * 1000
+    c = time.process_time()
     prepared = PreparedFoon(list(index))  # a batch: nothing will be added
-    t_prep = (time.perf_counter() - t) * 1000
+    t_prep = (time.process_time() - c) * 1000
     following = PreparedFoon(index)
     med, best, _ = timed(following.sync, runs)
     row("sync check of a PreparedFoon following the index", med, best, "(per search)")
     del following
     kitchen = Kitchen(parse_object_list(kitchen_json))
     utensils = frozenset(f"bowl{k}" for k in range(N_ING))
-    f = {"load (core parse + index)": t_load, "prepare": t_prep}
-    print(f"  {len(index)} units, {len(prepared.views)} objects: load {t_load:.0f} ms, "
-          f"prepare {t_prep:.0f} ms")
+    f = {"load (core parse + index) (CPU)": t_load, "prepare (CPU)": t_prep}
+    print(f"  {len(index)} units, {len(prepared.views)} objects: load {t_load:.0f} ms CPU, "
+          f"prepare {t_prep:.0f} ms CPU")
     sample = goals[:: max(1, len(goals) // 100)][:100]
-    r_runs = max(1, runs // 3)
+    r_runs = max(3, runs // 2)
     for alg in ALGORITHMS:
         def feast_search(a=alg):
             return search(prepared, feast, kitchen, utensils, rates, a)
@@ -178,18 +186,17 @@ def _one_size(n: int, tmp: str, runs: int) -> dict[str, float]:
         def recipe_searches(a=alg):
             return [search(prepared, g, kitchen, utensils, rates, a) for g in sample]
 
-        med, best, res = timed(feast_search, r_runs)
-        f[f"feast {alg}"] = med
+        feast_search()  # the kitchen's caches (IDS depth bounds) are built once, here
+        med, best, res, cpu = timed_cpu(feast_search, r_runs)
+        f[f"feast {alg} (CPU)"] = cpu
         row(f"feast {alg} ({res.unit_count} units, depth {res.depth})", med, best,
-            "" if res.found else "NOT FOUND")
-        med, best, _ = timed(recipe_searches, r_runs)
-        f[f"100 recipe goals {alg}"] = med
-        row(f"100 recipe goals, {alg}", med, best)
-    t = time.perf_counter()
-    steps = len(feast_search("bfs").units)
-    f["feast bfs + build its step models"] = (time.perf_counter() - t) * 1000
-    row(f"feast bfs + build its {steps} step models", f["feast bfs + build its step models"],
-        f["feast bfs + build its step models"])
+            f"CPU min {cpu:.1f} ms" + ("" if res.found else " NOT FOUND"))
+        med, best, _, cpu = timed_cpu(recipe_searches, r_runs)
+        f[f"100 recipe goals {alg} (CPU)"] = cpu
+        row(f"100 recipe goals, {alg}", med, best, f"CPU min {cpu:.1f} ms")
+    med, best, n_steps, cpu = timed_cpu(lambda: len(feast_search("bfs").units), 1)
+    f["feast bfs + build its step models (CPU)"] = cpu
+    row(f"feast bfs + build its {n_steps} step models", med, best, f"CPU {cpu:.1f} ms")
     return f
 
 
@@ -203,8 +210,8 @@ def bench_synthetic(sizes: list[int], runs: int) -> None:
             gc.collect()
     if len(sizes) == 2:
         a, b = sizes
-        print(f"  ratios {b // 1000}k / {a // 1000}k units (x{b / a:.0f}; linear is about "
-              f"x{b / a:.0f}):")
+        print(f"  ratios {b // 1000}k / {a // 1000}k units, CPU time (x{b / a:.0f} units; "
+              f"linear is about x{b / a:.0f}):")
         for key in figures[a]:
             ratio = figures[b][key] / figures[a][key] if figures[a][key] else float("nan")
             print(f"    {key:40s} x{ratio:6.2f}")
@@ -237,10 +244,16 @@ def bench_universal(data: Path, runs: int) -> None:
         per["cpu"] = (time.process_time() - cpu) * 1000
         return per
 
+    def with_kitchen():
+        p = PreparedFoon(list(index))
+        prepare_kitchen(p, kitchen, utensils)
+        return p
+
     for label, make in (("PreparedFoon built once", lambda: PreparedFoon(list(index))),
-                        ("PreparedFoon following the index", lambda: PreparedFoon(index))):
+                        ("PreparedFoon following the index", lambda: PreparedFoon(index)),
+                        ("PreparedFoon built once, kitchen prepared before timing", with_kitchen)):
         print(f"  {len(goals)} goals x {len(ALGORITHMS)} algorithms, {label} "
-              "(fresh structures each run: first-search caches included)")
+              "(fresh structures each run)")
         per_runs = []
         for _ in range(runs):
             p = make()
@@ -260,6 +273,10 @@ def bench_universal(data: Path, runs: int) -> None:
                 search(p, g, kitchen, utensils, rates, alg).to_json()
         row("the same, warm, each result also turned into JSON",
             (time.perf_counter() - t) * 1000, (time.perf_counter() - t) * 1000)
+
+    med, best, _ = timed(lambda p: prepare_kitchen(p, kitchen, utensils), runs,
+                         setup=lambda: PreparedFoon(list(index)))
+    row("prepare_kitchen (kitchen objects, queued, IDS bounds)", med, best)
 
     # A unit just added: incremental update vs full rebuild.
     units = list(index)

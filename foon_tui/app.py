@@ -163,7 +163,7 @@ class FoonApp(App):
             self.notify(w, severity="warning", timeout=10)
         self._apply_layout(self.size.width, initial=True)
         self.units_pane.show(None, [], [], loading=True)
-        self._update_title()
+        self.update_title()
         if self.watch_interval:
             self.set_interval(self.watch_interval, self._check_disk)
         self.timings["mounted"] = time.perf_counter()
@@ -186,19 +186,19 @@ class FoonApp(App):
         self.query_one("#units-pane").display = self.units_visible
         self.query_one("#side").display = self.side_visible
 
-    def _update_title(self) -> None:
+    def update_title(self) -> None:
         t = Text(no_wrap=True, overflow="ellipsis")
         t.append(" foon ", style="bold reverse")
         t.append(f" {self.workspace.name}", style="bold")
-        if self.workspace.demo:
-            t.append("  DEMO workspace: 'foon init DIR' starts your own", style="yellow")
         if self.doc is not None:
             t.append(f"  ·  {self.doc.display}")
             if self.doc.read_only:
                 t.append("  read-only", style="bold red")
             elif self.doc.dirty or self.editor.dirty:
                 t.append("  ● unsaved", style="bold yellow")
-        update_if_changed(self.query_one("#title-bar", Static), t)
+        if self.workspace.demo:  # last: on a narrow terminal the file name matters more
+            t.append("   DEMO workspace: 'foon init DIR' starts your own", style="yellow")
+        update_if_changed(self.query_one("#title-bar", Static), t, fixed=True)
 
     # --- loading ---------------------------------------------------------------
     def _initial_file(self) -> Path | None:
@@ -216,11 +216,18 @@ class FoonApp(App):
 
     @work(thread=True, exclusive=True, group="load")
     def load_workspace(self) -> None:
-        first = self._initial_file()
-        if first is not None:
-            doc = self.session.open(first)
-            self.call_from_thread(self.show_document, doc)
-        report = self.session.load()
+        try:
+            first = self._initial_file()
+            if first is not None:
+                doc = self.session.open(first)
+                self.call_from_thread(self.show_document, doc)
+            report = self.session.load()
+        except OSError as exc:  # e.g. a folder that cannot be listed
+            where = exc.filename or self.workspace.root
+            reason = (exc.strerror or str(exc)).lower()
+            self.call_from_thread(self.notify, f"{where}: cannot load the workspace: {reason}",
+                                  severity="error", timeout=15)
+            return
         self.call_from_thread(self._loaded, report)
 
     def _loaded(self, report) -> None:
@@ -305,7 +312,7 @@ class FoonApp(App):
         result, diags = self.session.file_diagnostics(self.doc)
         self.file_diagnostics = diags
         self.units_pane.show(self.doc, diags, result.unit_spans, keep=keep)
-        self._update_title()
+        self.update_title()
 
     def open_path(self, path: Path) -> None:
         try:
@@ -416,15 +423,14 @@ class FoonApp(App):
             return True  # an emptied draft: nothing to keep
         return self.apply_draft(quiet=True)
 
-    def action_new_unit(self) -> None:
+    async def action_new_unit(self) -> None:
         if not self._writable() or not self._leave_draft():
             return
         at = (self.selected + 1) if self.selected is not None else len(self.doc.units)
-        self.editor.new_unit(at)
-        self.call_after_refresh(self.editor.focus_first)
-        self._update_title()
+        await self.editor.new_unit(at, focus=("in", 0, None, "label"))
+        self.update_title()
 
-    def action_from_previous(self) -> None:
+    async def action_from_previous(self) -> None:
         if not self._writable():
             return
         ed = self.editor
@@ -435,18 +441,17 @@ class FoonApp(App):
             return
         if not self._leave_draft():
             return
-        ed.chain_from(prev)
-        self._update_title()
+        await ed.chain_from(prev)
+        self.update_title()
 
     @on(EditUnit)
-    def _edit_unit(self, message: EditUnit) -> None:
+    async def _edit_unit(self, message: EditUnit) -> None:
         if self.doc is None or message.index >= len(self.doc.units):
             return
         if self.editor.index != message.index and not self._leave_draft():
             return
         self.selected = message.index
-        self.editor.load_unit(message.index)
-        self.call_after_refresh(self.editor.focus_first)
+        await self.editor.load_unit(message.index, focus=("in", 0, None, "label"))
 
     @on(UnitHighlighted)
     def _unit_highlighted(self, message: UnitHighlighted) -> None:
@@ -533,6 +538,7 @@ class FoonApp(App):
     def _save_worker(self, doc: Document, force: bool) -> None:
         try:
             report = self.session.save(doc, force=force)
+            self.session.warm()  # here, off the UI thread
         except ConflictError:
             self.call_from_thread(self._save_failed, doc, None)
             return
@@ -576,7 +582,7 @@ class FoonApp(App):
         self.notify(f"Saved {report.display}" + (
             f"; {len(report.duplicates)} unit(s) already in the universal FOON"
             if report.duplicates else ""), timeout=3)
-        self._update_title()
+        self.update_title()
 
     def _ask_conflict(self, doc: Document) -> None:
         copy = conflict_copy_path(doc.path, conflict_stamp())
@@ -648,7 +654,7 @@ class FoonApp(App):
     def _draft_changed(self) -> None:
         if not self.query("#title-bar"):
             return
-        self._update_title()
+        self.update_title()
         if self._journal_timer is not None:
             self._journal_timer.stop()
         self._journal_timer = self.set_timer(0.3, partial(self._journal, durable=False))
@@ -728,7 +734,7 @@ class FoonApp(App):
             self.notify(str(exc), severity="error")
             return
         self.show_document(doc)
-        self.call_after_refresh(self.editor.focus_first)
+        self.editor.focus_first()
         self.notify(f"{doc.display} created; it is written on the first save", timeout=4)
 
     # --- search ------------------------------------------------------------------

@@ -7,10 +7,9 @@ codes are not reused.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, replace
 from enum import Enum
 from typing import NamedTuple
-
-from pydantic import BaseModel, ConfigDict
 
 
 class Severity(str, Enum):
@@ -63,10 +62,13 @@ CODES: dict[str, CodeInfo] = {
 }
 
 
-class Diagnostic(BaseModel):
-    """``path:line:col: CODE message``; line and col are 1-based."""
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Diagnostic:
+    """``path:line:col: CODE message``; line and col are 1-based.
 
-    model_config = ConfigDict(frozen=True)
+    A plain dataclass, not a model: the CLI's help lists the codes, and importing
+    this module must not cost a pydantic import.
+    """
 
     path: str
     line: int
@@ -84,6 +86,9 @@ class Diagnostic(BaseModel):
 
     def __str__(self) -> str:
         return f"{self.path}:{self.line}:{self.col}: {self.code} {self.message}"
+
+    def moved(self, **changes) -> Diagnostic:
+        return replace(self, **changes)
 
     def to_json(self) -> dict:
         return {

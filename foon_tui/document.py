@@ -116,17 +116,26 @@ class IdAllocator:
         return ident
 
 
-def workspace_id_hints(results: list[ParseResult]) -> dict[str, dict[str, int]]:
-    """label -> id of every indexed file, first seen wins, for :class:`IdAllocator`."""
+def file_ids(sub: Subgraph) -> dict[str, dict[str, int]]:
+    """label -> id of one indexed file, first seen wins (empty for un-indexed files)."""
+    if sub.dialect != "indexed":
+        return {"O": {}, "S": {}, "M": {}}
+    return IdAllocator(sub).by_label
+
+
+def combine_ids(per_file) -> dict[str, dict[str, int]]:
+    """The workspace's label -> id hints for :class:`IdAllocator`, first file first."""
     hints: dict[str, dict[str, int]] = {"O": {}, "S": {}, "M": {}}
-    for r in results:
-        if r.subgraph.dialect != "indexed":
-            continue
-        alloc = IdAllocator(r.subgraph)
-        for kind, labels in alloc.by_label.items():
+    for ids in per_file:
+        for kind, labels in ids.items():
+            into = hints[kind]
             for label, ident in labels.items():
-                hints[kind].setdefault(label, ident)
+                into.setdefault(label, ident)
     return hints
+
+
+def workspace_id_hints(results: list[ParseResult]) -> dict[str, dict[str, int]]:
+    return combine_ids(file_ids(r.subgraph) for r in results)
 
 
 def assign_ids(unit: FunctionalUnit, dialect: Dialect, alloc: IdAllocator | None,

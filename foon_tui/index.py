@@ -95,6 +95,9 @@ class UniversalIndex:
         # Built on the first lookup, then kept up to date by add/remove: loading a
         # FOON to merge it never pays for them.
         self._lookups: _Lookups | None = None
+        # Bumped by every change, so caches built on the index (the search's) can tell
+        # in O(1) whether they are stale.
+        self.version = 0
         self.extend(units)
 
     def extend(self, units: Iterable[FunctionalUnit]) -> None:
@@ -119,7 +122,9 @@ class UniversalIndex:
                     prov.append(p)
                     if p.file is not None:
                         self._by_file.setdefault(p.file, {})[key] = None
+            self.version += 1
             return AddResult(False, self._units[key], tuple(prov))
+        self.version += 1
         self._units[key] = unit
         self._prov[key] = list(unit.provenance)
         for p in unit.provenance:
@@ -138,6 +143,7 @@ class UniversalIndex:
         gone = [p for p in prov if provenance is None or p == provenance]
         if not gone:
             return False
+        self.version += 1
         for p in gone:
             prov.remove(p)
             if p.file is not None and not any(q.file == p.file for q in prov):

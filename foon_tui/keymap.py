@@ -96,8 +96,7 @@ EDITOR: list[KeySpec] = [
 ]
 
 UNITS: list[KeySpec] = [
-    KeySpec("edit-unit", "enter", "edit_selected", "Edit", "Edit the selected unit",
-            palette=False),
+    KeySpec("edit-unit", "enter", "edit_selected", "Edit", "Edit the selected unit"),
     KeySpec("delete-unit", "delete", "delete_selected", "Delete",
             "Delete the selected unit (undoable)"),
     KeySpec("move-unit-up", "alt+up", "move_selected(-1)", "Up", "Move the selected unit up",

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .diagnostics import Diagnostic
-from .document import Document, IdAllocator, workspace_id_hints
+from .document import Document, IdAllocator, combine_ids, file_ids
 from .editing import DraftCheck, UnitDraft, check_draft
 from .index import UniversalIndex
 from .model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
@@ -73,8 +73,10 @@ class Session:
         self.kitchen_paths: dict[str, Path] = {}
         self._kitchens: dict[str, list[KitchenItem]] = {}
         self.known_objects: set[str] = set()
-        self.context = None  # validate.ValidationContext once loaded
-        self.hints: dict[str, dict[str, int]] = {}
+        self._context = None  # validate.ValidationContext, rebuilt after a change
+        self._context_generation = -1
+        self._file_ids: dict[str, dict] = {}  # per subgraph file: label -> id
+        self._hints: tuple[int, dict] | None = None
         self.loaded = False
         self.generation = 0  # bumped whenever the index changes, for caches
 
@@ -142,18 +144,40 @@ class Session:
             self.utensils = utensils
             self.kitchen_paths = {k: v for k, v in kitchens.items() if k in self._kitchens}
             self.known_objects = objects
-            self.hints = workspace_id_hints(list(results.values()))
-            self._refresh_context()
+            self._file_ids = {name: file_ids(r.subgraph) for name, r in results.items()}
             self.loaded = True
             self.generation += 1
+        self.warm()
         report.seconds = time.perf_counter() - t0
         return report
 
-    def _refresh_context(self) -> None:
-        from .validate import ValidationContext
+    @property
+    def context(self):
+        """What files are validated against: the universal FOON's vocabulary, the motion
+        table and the kitchen and utensil names, as ``foon validate --universal`` does.
+        Rebuilt on first use after the universal FOON changed (not in the save)."""
+        with self.lock:
+            if self._context_generation != self.generation:
+                from .validate import ValidationContext
 
-        self.context = ValidationContext.from_index(self.index, rates=self.rates,
-                                                    objects=self.known_objects)
+                if not self.loaded:
+                    return None
+                self._context = ValidationContext.from_index(
+                    self.index, rates=self.rates, objects=self.known_objects)
+                self._context_generation = self.generation
+            return self._context
+
+    def warm(self) -> None:
+        """Build the context and the id hints now (in a worker), not on the next keystroke."""
+        _ = self.context, self.hints
+
+    @property
+    def hints(self) -> dict[str, dict[str, int]]:
+        """label -> id across the workspace's indexed files, for new ids."""
+        with self.lock:
+            if self._hints is None or self._hints[0] != self.generation:
+                self._hints = (self.generation, combine_ids(self._file_ids.values()))
+            return self._hints[1]
 
     # --- documents -------------------------------------------------------------
     def open(self, path: Path) -> Document:
@@ -227,8 +251,7 @@ class Session:
                 if others:
                     duplicates.append(Duplicate(i, others[0]))
             self.results[display] = result
-            self.hints = workspace_id_hints(list(self.results.values()))
-            self._refresh_context()
+            self._file_ids[display] = file_ids(result.subgraph)
             self.generation += 1
         after = {u.key for u in result.subgraph.units}
         return SaveReport(display, len(result.subgraph.units), added,

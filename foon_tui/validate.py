@@ -518,4 +518,4 @@ def validate_unit_text(text: str, context: ValidationContext | None = None, *,
     shift = first_line - 1
     if not shift:
         return diags
-    return [d.model_copy(update={"line": d.line + shift}) for d in diags]
+    return [d.moved(line=d.line + shift) for d in diags]

@@ -469,17 +469,16 @@ def test_a_unit_added_to_the_index_is_seen_at_once():
     assert search(index, SOUP_GOAL, kitchen, (), {}, "ids").found
 
 
-def test_an_index_with_a_version_counter_is_checked_in_constant_time():
-    class Versioned(UniversalIndex):
-        version = 0
-
+def test_the_index_version_counter_tells_the_search_what_changed():
     units = units_of(SOUP)
-    index = Versioned(units[:3])
+    index = UniversalIndex(units[:3])
     prepared = PreparedFoon(index)
-    index.add(units[3])  # version not bumped: the counter is trusted, no scan
     assert prepared.sync() is False and len(prepared) == 3
-    index.version += 1
+    before = index.version
+    index.add(units[3])
+    assert index.version == before + 1
     assert prepared.sync() is True and len(prepared) == 4
+    assert prepared.sync() is False  # nothing changed: the counter says so, no scan
 
 
 def test_a_result_keeps_its_steps_after_the_foon_is_rebuilt():
@@ -493,3 +492,14 @@ def test_a_result_keeps_its_steps_after_the_foon_is_rebuilt():
     assert motions(after) == ["simmer"]
     assert motions(before) == ["turn on", "heat", "boil"]
     assert [u.motion.label for u in before.functional_units] == ["turn on", "heat", "boil"]
+
+
+def test_prepare_kitchen_builds_the_caches_and_changes_no_result():
+    from foon_tui.search import prepare_kitchen
+
+    prepared = PreparedFoon(units_of(SOUP))
+    kitchen = Kitchen(SOUP_KITCHEN)
+    prepare_kitchen(prepared, kitchen, ["pot"])
+    assert prepared._by_kitchen[kitchen].keys() == {"objects", ("bounds", frozenset({"pot"}))}
+    r = search(prepared, SOUP_GOAL, kitchen, ["pot"], {}, "ids")
+    assert motions(r) == ["simmer"]

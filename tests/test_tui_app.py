@@ -133,7 +133,7 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         diags = app.editor.check.diagnostics
         assert [d.code for d in diags] == ["FOON401"]
         assert "FOON401" in str(app.editor.query_one("#diagnostics").render())
-        motion_marker = [m for m in app.editor.query(".marker") if m.role == ("motion",)][0]
+        motion_marker = next(m for m in app.editor.query(".marker") if m.role == ("motion",))
         assert "-error" in motion_marker.classes
         await pilot.press("ctrl+s")  # refused: the unit has errors
         await settle(pilot)
@@ -354,7 +354,9 @@ async def test_undo_redo_delete_and_move(tmp_path):
         await settle(pilot)
         ul = app.units_pane.units_list
         ul.focus()
-        motions = lambda: [u.motion.label for u in app.doc.units]  # noqa: E731
+        def motions() -> list[str]:
+            return [u.motion.label for u in app.doc.units]
+
         assert motions() == ["fill", "boil", "pour", "steep"]
         await pilot.press("delete")
         await pilot.pause()
@@ -552,3 +554,52 @@ async def test_diagnostics_match_foon_validate_for_every_demo_file(tmp_path):
             theirs = sorted(f"{d['path']}:{d['line']}:{d['col']}: {d['code']} {d['message']}"
                             for d in items)
             assert mine == theirs, shown
+
+
+async def test_duplicate_remove_and_motion_flag_keys(tmp_path):
+    root = demo_copy(tmp_path)
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        ed = app.editor
+        app.screen.set_focus(ed._field(("in", 1, 0, "relation")))  # water, in [tap]
+        await pilot.press("alt+d")  # an input is duplicated as an output
+        await settle(pilot)
+        assert [o.label for o in ed.draft.outputs] == ["kettle", "water", "water"]
+        assert app.focused.path == ("out", 2, None, "label")
+        assert ed.draft.outputs[2].states[0].relation == "[tap]"
+        assert ed.draft.outputs[2].moved  # copied from the input, flag 1
+        await pilot.press("alt+m")  # toggle its motion flag
+        await pilot.pause()
+        assert not ed.draft.outputs[2].moved
+        assert ed.check.lines[-2:] == ["O16\twater\t0", "S5\tin\t[tap]"]
+        await pilot.press("alt+x")  # and away again
+        await settle(pilot)
+        assert [o.label for o in ed.draft.outputs] == ["kettle", "water"]
+        assert not ed.dirty
+        await type_in(pilot, ("in", 0, None, "label"), "pot")
+        assert ed.dirty
+        await pilot.press("alt+r")  # revert
+        await settle(pilot)
+        assert ed.draft.inputs[0].label == "kettle" and not ed.dirty
+
+
+async def test_palette_runs_actions_by_name(tmp_path):
+    root = demo_copy(tmp_path)
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*"New unit")
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await settle(pilot)
+        assert app.editor.index is None and app.editor.insert_at == 1
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*"Open scrambled")
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await settle(pilot)
+        assert app.doc.display == EGGS

@@ -16,7 +16,7 @@ from .algorithms import ALGORITHMS
 from .identity import Identity, identity_of, item_identity, view_of
 from .prepared import Kitchen, PreparedFoon
 from .result import Obj, SearchResult, Source, Step
-from .retrieve import goal_identity, prepare, search
+from .retrieve import goal_identity, prepare, prepare_kitchen, search
 
 __all__ = [
     "ALGORITHMS",
@@ -31,6 +31,7 @@ __all__ = [
     "identity_of",
     "item_identity",
     "prepare",
+    "prepare_kitchen",
     "search",
     "view_of",
 ]

@@ -22,7 +22,9 @@ from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
-from .prepared import INF, PreparedFoon, QueuedInputs
+from .prepared import INF, PreparedFoon
+
+Queued = list[tuple[int, ...]]  # per unit, its queued inputs (PreparedFoon.queued)
 
 GREEDY = ("bfs", "gbfs-success", "gbfs-inputs")
 ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")
@@ -40,7 +42,7 @@ class RawTree:
     producer_of: dict[int, int] = field(default_factory=dict)  # object -> unit chosen for it
 
 
-def greedy(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: QueuedInputs,
+def greedy(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
            algorithm: str, rates: Mapping[str, float]) -> RawTree:
     producers = p.producers
     choose: Callable[[list[int]], int]
@@ -91,42 +93,48 @@ def greedy(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: QueuedIn
             continue
         in_tree.add(u)
         chosen.append(u)
-        push(queued(u))
+        push(queued[u])
     return RawTree(chosen, not missing, -1, expanded, missing, producer_of)
 
 
-def longest_chain(goal: int, producer_of: dict[int, int], queued: QueuedInputs) -> int:
+def longest_chain(goal: int, producer_of: dict[int, int], queued: Queued) -> int:
     """Units on the longest chain from the goal to a leaf of the tree.
 
     Each object is made by the unit chosen for it; a depth-first walk from the goal cuts
     each cycle where it closes (an input already on the chain counts as a leaf).
     """
     get = producer_of.get
-    odepth: dict[int, int] = {}
-    on_path: set[int] = set()
-    stack: list[tuple[int, bool]] = [(goal, False)]
-    while stack:
-        o, closing = stack.pop()
-        if closing:
-            on_path.discard(o)
-            odepth[o] = 1 + max((odepth.get(i, 0) for i in queued(producer_of[o])
-                                 if i not in on_path), default=0)
-            continue
-        if o in odepth or o in on_path:
-            continue
-        if get(o) is None:
-            odepth[o] = 0
-            continue
-        on_path.add(o)
-        stack.append((o, True))
-        stack.extend((i, False) for i in queued(producer_of[o])
-                     if i not in odepth and i not in on_path)
-    return odepth.get(goal, 0)
+    depth: dict[int, int] = {}
+    on_chain: set[int] = set()
+
+    def walk(o: int) -> int:
+        u = get(o)
+        if u is None:  # from the kitchen, or missing
+            return 0
+        on_chain.add(o)
+        d = 0
+        for i in queued[u]:
+            if i not in on_chain:
+                di = depth.get(i)
+                if di is None:
+                    di = walk(i)
+                d = max(d, di)
+        on_chain.discard(o)
+        depth[o] = d + 1
+        return d + 1
+
+    old = sys.getrecursionlimit()  # one frame per unit on the chain
+    if len(producer_of) + 100 > old:
+        sys.setrecursionlimit(len(producer_of) + 100)
+    try:
+        return walk(goal)
+    finally:
+        sys.setrecursionlimit(old)
 
 
 # --- iterative deepening ------------------------------------------------------------
 def depth_bounds(p: PreparedFoon, kitchen: frozenset[int],
-                 queued: QueuedInputs) -> tuple[list[int], list[int]]:
+                 queued: Queued) -> tuple[list[int], list[int]]:
     """Per object, the depth of its shallowest derivation ignoring cycles (INF: none);
     per unit, the deepest such depth among its queued inputs.
 
@@ -137,22 +145,24 @@ def depth_bounds(p: PreparedFoon, kitchen: frozenset[int],
     bound = [INF] * len(p.views)
     for o in kitchen:
         bound[o] = 0
+    ins_of = queued
     waiting: dict[int, list[int]] = {}
     remaining = [0] * n_units
     makes = p.unit_makes
     ready: list[int] = []
-    for u in range(n_units):
+    for u, ins in enumerate(ins_of):
         need = 0
-        for o in queued(u):  # an input listed twice waits twice and is counted twice
-            if bound[o] != 0:
+        for o in ins:  # an input listed twice waits twice and is counted twice
+            if bound[o]:
                 w = waiting.get(o)
                 if w is None:
                     waiting[o] = [u]
                 else:
                     w.append(u)
                 need += 1
-        remaining[u] = need
-        if not need:
+        if need:
+            remaining[u] = need
+        else:
             ready.append(u)
     level = 1
     while ready:
@@ -169,24 +179,19 @@ def depth_bounds(p: PreparedFoon, kitchen: frozenset[int],
                 if not remaining[u]:
                     ready.append(u)
         level += 1
-    need_of = [0] * n_units
-    for u in range(n_units):
-        d = 0
-        for o in queued(u):
-            b = bound[o]
-            d = max(d, b)
-        need_of[u] = d
+    get = bound.__getitem__
+    need_of = [max(map(get, ins)) if ins else 0 for ins in ins_of]
     return bound, need_of
 
 
-# A derivation result: None for failure, or (unit or -1 for a kitchen leaf, children,
-# objects in it). Failures keep (cut, dep): whether the depth limit cut something, and
-# the shallowest path position whose presence on the path caused a refusal.
-_LEAF = (-1, (), frozenset())
+# A derivation result: None for failure, or (object, unit, children); a kitchen leaf is
+# (-1, -1, ()). Failures keep (cut, dep): whether the depth limit cut something, and the
+# shallowest path position whose presence on the path caused a refusal.
+_LEAF = (-1, -1, ())
 
 
 class _IDS:
-    def __init__(self, p: PreparedFoon, kitchen: frozenset[int], queued: QueuedInputs,
+    def __init__(self, p: PreparedFoon, kitchen: frozenset[int], queued: Queued,
                  bounds: tuple[list[int], list[int]]) -> None:
         self.producers = p.producers
         self.kitchen = kitchen
@@ -208,17 +213,15 @@ class _IDS:
             return None, lb != INF, INF
         key = (o, b)
         hit = self.memo.get(key)
-        if hit is not None:
-            res = hit[0]
-            if res is None or self.pos.keys().isdisjoint(res[2]):
-                return hit
+        if hit is not None and (hit[0] is None or self._off_path(hit[0])):
+            return hit
         q = len(self.pos)
         self.pos[o] = q
         self.expanded += 1
         cut = False
         dep = INF
         found = None
-        queued, unit_need, solve = self.queued, self.need, self.solve
+        queued, unit_need, solve, kitchen = self.queued, self.need, self.solve, self.kitchen
         for u in self.producers[o]:
             need = unit_need[u]
             if need >= b:  # cannot fit in the depth left: skip without expanding
@@ -226,7 +229,10 @@ class _IDS:
                 continue
             children = []
             ok = True
-            for i in queued(u):
+            for i in queued[u]:
+                if i in kitchen:
+                    children.append(_LEAF)
+                    continue
                 res, c, d = solve(i, b - 1)
                 cut = cut or c
                 dep = min(dep, d)
@@ -235,8 +241,7 @@ class _IDS:
                     break
                 children.append(res)
             if ok:
-                objs = frozenset().union(*(r[2] for r in children)) | {o}
-                found = (u, tuple(children), objs)
+                found = (o, u, tuple(children))
                 break
         del self.pos[o]
         if dep < q:  # refused because of an ancestor: the result holds for this path only
@@ -246,7 +251,24 @@ class _IDS:
         return out
 
 
-def ids(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: QueuedInputs,
+    def _off_path(self, res: tuple) -> bool:
+        """Whether no object of a remembered derivation is on the current path (then the
+        search would find it again here)."""
+        pos = self.pos
+        stack = [res]
+        seen: set[int] = set()
+        while stack:
+            o, _, children = stack.pop()
+            if o in pos:
+                return False
+            for c in children:
+                if c[0] >= 0 and id(c) not in seen:
+                    seen.add(id(c))
+                    stack.append(c)
+        return True
+
+
+def ids(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
         bounds: tuple[list[int], list[int]]) -> RawTree:
     if goal in kitchen:
         return RawTree([], True, 0, 0)
@@ -280,14 +302,14 @@ def _units_of(res: tuple) -> list[int]:
         if id(r) in visited:
             continue
         visited.add(id(r))
-        u, children, _ = r
+        _, u, children = r
         if u >= 0:
             seen.setdefault(u, None)
             stack.extend(reversed(children))
     return list(seen)
 
 
-def blockers(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: QueuedInputs,
+def blockers(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
              bound: list[int]) -> list[int]:
     """Why a goal cannot be made: the objects at the bottom of what it needs.
 
@@ -298,7 +320,7 @@ def blockers(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued
     """
     def succ(o: int) -> list[int]:
         return list(dict.fromkeys(
-            i for u in p.producers[o] for i in queued(u)
+            i for u in p.producers[o] for i in queued[u]
             if bound[i] == INF and i not in kitchen))
 
     # Tarjan's algorithm, iterative.

@@ -1,18 +1,18 @@
 """Put a task tree's units in an order a robot can execute.
 
 A unit can run once each of its queued inputs is in the kitchen or made by a unit
-that ran before it. The units are taken leaves first (the reverse of the order in
-which the search chose them); before a unit runs, the units of the tree that make
-its missing inputs run first (depth first, in the same order). A tree that is
-already in executable order comes out as the search wrote it.
+that ran before it. Among the units that can run, the one closest to the leaves
+goes first (the reverse of the order in which the search chose them), so a tree
+that is already in executable order comes out as the search wrote it, leaves first.
 
-Some trees have no such order, e.g. when a unit consumes its own output: an input
-whose maker is still waiting for this very unit is left unmet, the unit runs where
-it stands and is marked with the inputs nothing has made yet.
+Some trees have no such order, e.g. when a unit consumes its own output. Then the
+first unit left (again leaves first) runs anyway and is marked with the inputs
+nothing has made yet; what it makes is available to the steps after it.
 """
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Callable, Sequence
 
 
@@ -24,43 +24,57 @@ def execution_order(
 ) -> list[tuple[int, tuple[int, ...]]]:
     """``units`` leaves first; returns (unit, inputs not yet available) in run order."""
     made: set[int] = set()
-    for u in units:  # most trees already run in this order
+    start = 0
+    for u in units:  # most trees, or a long prefix of them, already run in this order
         for o in inputs(u):
             if o not in kitchen and o not in made:
                 break
         else:
             made.update(outputs(u))
+            start += 1
             continue
         break
-    else:
-        return [(u, ()) for u in units]
-
-    makers: dict[int, int] = {}  # object -> the first unit (leaves first) making it
-    for u in units:
-        for o in outputs(u):
-            makers.setdefault(o, u)
-    made = set()
-    started: set[int] = set()
-    out: list[tuple[int, tuple[int, ...]]] = []
-    for root in units:
-        if root in started:
-            continue
-        started.add(root)
-        stack = [root]
-        while stack:
-            u = stack[-1]
-            # Run first the maker of the first input still missing, if it has not started.
-            for o in inputs(u):
-                if o not in kitchen and o not in made:
-                    m = makers.get(o)
-                    if m is not None and m not in started:
-                        started.add(m)
-                        stack.append(m)
-                        break
+    out: list[tuple[int, tuple[int, ...]]] = [(u, ()) for u in units[:start]]
+    if start == len(units):
+        return out
+    # The rest: whenever units can run, the one closest to the leaves runs first (a heap
+    # of ranks); the prefix above is what this rule gives too.
+    rest = units[start:]
+    need: list[set[int]] = []
+    waiting: dict[int, list[int]] = {}
+    ready: list[int] = []
+    for r, u in enumerate(rest):
+        missing = {o for o in inputs(u) if o not in kitchen and o not in made}
+        need.append(missing)
+        for o in missing:
+            w = waiting.get(o)
+            if w is None:
+                waiting[o] = [r]
             else:
-                stack.pop()
-                unmet = tuple(dict.fromkeys(
-                    o for o in inputs(u) if o not in kitchen and o not in made))
-                out.append((u, unmet))
-                made.update(outputs(u))
+                w.append(r)
+        if not missing:
+            ready.append(r)  # in rank order: already a heap
+    done = [False] * len(rest)
+    next_forced = 0
+    while len(out) < len(units):
+        if ready:
+            r = heapq.heappop(ready)
+            if done[r]:
+                continue
+            unmet: tuple[int, ...] = ()
+        else:  # no unit can run: take the first one left and mark it
+            while done[next_forced]:
+                next_forced += 1
+            r = next_forced
+            unmet = tuple(dict.fromkeys(o for o in inputs(rest[r]) if o in need[r]))
+        done[r] = True
+        out.append((rest[r], unmet))
+        for o in outputs(rest[r]):
+            if o in made or o in kitchen:
+                continue
+            made.add(o)
+            for w in waiting.pop(o, ()):
+                need[w].discard(o)
+                if not need[w] and not done[w]:
+                    heapq.heappush(ready, w)
     return out

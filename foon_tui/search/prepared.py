@@ -7,7 +7,9 @@ it follows the index: :meth:`PreparedFoon.sync` (called by every search) appends
 units added since, in O(new units), and rebuilds after a removal.
 
 :class:`Kitchen` holds the identities of a kitchen's items, so that many searches
-against one kitchen do not map its items again.
+against one kitchen do not map its items again. What searches derive from the FOON
+(queued inputs per utensil list, the kitchen's objects, IDS depth bounds) is cached on
+the PreparedFoon until the FOON changes; values for a kitchen go when the Kitchen goes.
 """
 
 from __future__ import annotations
@@ -72,6 +74,7 @@ class PreparedFoon:
         self.bundles: list[tuple[tuple[int, str], ...]] = []
         self._node_memo: dict[int, tuple[ObjectNode, int]] = {}
         self._caches: dict = {}
+        self._by_kitchen: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
         self.version += 1
 
     def _object(self, o: ObjectNode) -> int:
@@ -142,6 +145,7 @@ class PreparedFoon:
         if added:
             self.version += 1
             self._caches = {}
+            self._by_kitchen = weakref.WeakKeyDictionary()
         return added
 
     def add(self, unit: FunctionalUnit) -> None:
@@ -176,21 +180,33 @@ class PreparedFoon:
         """A value derived from the FOON (and ``key``), rebuilt after any change."""
         hit = self._caches.get(key)
         if hit is None:
+            if len(self._caches) > 64:  # keys made from short-lived tables: start again
+                self._caches.clear()
             hit = self._caches[key] = build()
+        return hit
+
+    def kitchen_cache(self, kitchen: Kitchen, key, build):
+        """Like :meth:`cache`, for values that also depend on a kitchen; they go with it."""
+        per = self._by_kitchen.get(kitchen)
+        if per is None:
+            per = self._by_kitchen[kitchen] = {}
+        hit = per.get(key)
+        if hit is None:
+            hit = per[key] = build()
         return hit
 
     def kitchen_objects(self, kitchen: Kitchen) -> frozenset[int]:
         """Numbers of the FOON objects that the kitchen holds."""
-        ref = weakref.ref(kitchen)
-
         def build() -> frozenset[int]:
-            ids = self.ids
-            return frozenset(ids[i] for i in ids.keys() & kitchen.identities)
+            found = set(map(self.ids.get, kitchen.identities))
+            found.discard(None)
+            return frozenset(found)
 
-        return self.cache(("kitchen", ref), build)
+        return self.kitchen_cache(kitchen, "objects", build)
 
-    def queued(self, utensils: frozenset[str]) -> QueuedInputs:
-        return self.cache(("queued", utensils), lambda: QueuedInputs(self, utensils))
+    def queued(self, utensils: frozenset[str]) -> list[tuple[int, ...]]:
+        """:func:`queued_inputs` for these utensils, indexed by unit number."""
+        return self.cache(("queued", utensils), lambda: queued_inputs(self, utensils))
 
     def lookup(self, ident: Identity) -> int | None:
         return self.ids.get(ident)
@@ -199,34 +215,17 @@ class PreparedFoon:
         return len(self.units)
 
 
-class QueuedInputs:
+def queued_inputs(prepared: PreparedFoon, utensils: frozenset[str]) -> list[tuple[int, ...]]:
     """Per unit, the inputs that search must still find (the utensil exception applied).
 
     A utensil input holding exactly one ingredient X is not queued when another input
     of the unit is X in that utensil: only X is queued (the bowl comes with it).
     """
-
-    __slots__ = ("_memo", "_p", "_utensils")
-
-    def __init__(self, prepared: PreparedFoon, utensils: frozenset[str]) -> None:
-        self._p = prepared
-        self._utensils = utensils
-        self._memo: dict[int, tuple[int, ...]] = {}
-
-    def __call__(self, u: int) -> tuple[int, ...]:
-        p = self._p
-        bundles = p.bundles[u]
-        if not bundles:
-            return p.unit_in[u]
-        hit = self._memo.get(u)
-        if hit is None:
-            skip = {k for k, label in bundles if label in self._utensils}
-            ins = p.unit_in[u]
-            hit = tuple(o for k, o in enumerate(ins) if k not in skip) if skip else ins
-            self._memo[u] = hit
-        return hit
-
-    def skipped(self, u: int) -> tuple[int, ...]:
-        """Inputs left out by the utensil exception."""
-        skip = {k for k, label in self._p.bundles[u] if label in self._utensils}
-        return tuple(o for k, o in enumerate(self._p.unit_in[u]) if k in skip)
+    out = []
+    for ins, bundles in zip(prepared.unit_in, prepared.bundles):
+        if bundles:
+            skip = {k for k, label in bundles if label in utensils}
+            if skip:
+                ins = tuple(o for k, o in enumerate(ins) if k not in skip)
+        out.append(ins)
+    return out

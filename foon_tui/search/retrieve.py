@@ -37,6 +37,21 @@ def prepare(source: UniversalIndex | PreparedFoon | Iterable) -> PreparedFoon:
     return PreparedFoon(source)
 
 
+def prepare_kitchen(foon: UniversalIndex | PreparedFoon, kitchen: Kitchen,
+                    utensils: Iterable[str] = ()) -> None:
+    """Build now what searches against this kitchen would build on first use: its objects,
+    the queued inputs for these utensils and the depth bounds of ``ids`` (e.g. right after
+    a kitchen is loaded, so that the first search is as fast as the others)."""
+    p = prepare(foon)
+    utensils = frozenset(utensils)
+    with p.lock:
+        p.sync()
+        k = p.kitchen_objects(kitchen)
+        queued = p.queued(utensils)
+        p.kitchen_cache(kitchen, ("bounds", utensils),
+                        lambda: algorithms.depth_bounds(p, k, queued))
+
+
 def goal_identity(goal: Goal) -> Identity:
     if isinstance(goal, Identity):
         return goal
@@ -95,8 +110,8 @@ def _search(p: PreparedFoon, goal, kitchen, utensils, rates, algorithm,
         return _present(p, ident, algorithm, raw, k, queued, table, started,
                         missing=[] if found else [Obj.of_identity(ident)])
     if algorithm == "ids":
-        bounds = p.cache(("bounds", weakref.ref(kitchen), utensils),
-                         lambda: algorithms.depth_bounds(p, k, queued))
+        bounds = p.kitchen_cache(kitchen, ("bounds", utensils),
+                                 lambda: algorithms.depth_bounds(p, k, queued))
         raw = algorithms.ids(p, g, k, queued, bounds)
     else:
         raw = algorithms.greedy(p, g, k, queued, algorithm, table)
@@ -153,7 +168,8 @@ def _present(p: PreparedFoon, goal: Identity, algorithm: str, raw: algorithms.Ra
              kitchen: frozenset[int], queued, table: Mapping[str, float], started: float,
              missing: list[Obj] | None = None) -> SearchResult:
     pres = _presenter(p, table)
-    order = execution_order(raw.chosen[::-1], kitchen, queued, p.unit_out.__getitem__)
+    order = execution_order(raw.chosen[::-1], kitchen, queued.__getitem__,
+                            p.unit_out.__getitem__)
     motion, get = p.motion, table.get
     rated = [r for r in (get(motion[u]) for u, _ in order) if r is not None]
     depth = raw.depth

@@ -15,8 +15,7 @@ from collections.abc import Callable, Iterable, Mapping
 from rapidfuzz import fuzz, process
 from rich.text import Text
 from textual import events
-from textual.widgets import Input, OptionList
-from textual.widgets.option_list import Option
+from textual.widgets import Input, Static
 
 from ...keymap import COMPLETION, bindings
 
@@ -61,72 +60,100 @@ def rank(query: str, counts: Mapping[str, int], limit: int = LIMIT,
     return out[:limit]
 
 
-class SuggestionList(OptionList, can_focus=False):
-    """The drop-down under the field being completed (one per screen)."""
+class SuggestionList(Static, can_focus=False):
+    """The drop-down under the field being completed (one per screen).
+
+    A plain Static painted by hand: the list changes on every keystroke, and
+    repainting lines of a fixed-size box costs no layout of the screen.
+    """
 
     DEFAULT_CSS = """
     SuggestionList {
         overlay: screen;
         position: absolute;
-        display: none;
+        visibility: hidden;
         width: 40;
-        height: auto;
-        max-height: 10;
+        height: 3;
         border: round $accent;
         background: $surface;
-        padding: 0;
+        padding: 0 1;
     }
     """
 
     owner: CompletingInput | None = None
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__("", id=id)
+        self._items: list[str] = []
+        self._counts: Mapping[str, int] = {}
+        self._highlighted: int | None = None
+        self._geometry: tuple[int, int, int, int] | None = None
+
+    @property
+    def option_count(self) -> int:
+        return len(self._items)
+
+    @property
+    def highlighted(self) -> int | None:
+        return self._highlighted
+
+    @highlighted.setter
+    def highlighted(self, value: int | None) -> None:
+        self._highlighted = value
+        self._paint()
+
+    def _paint(self) -> None:
+        t = Text(no_wrap=True, overflow="ellipsis")
+        for i, c in enumerate(self._items):
+            if i:
+                t.append("\n")
+            style = "reverse bold" if i == self._highlighted else "bold"
+            t.append(c, style=style)
+            if self._counts.get(c):
+                t.append(f"  {self._counts[c]}", style="dim")
+        self.update(t, layout=False)
 
     def show_for(self, owner: CompletingInput, items: list[str], counts: Mapping[str, int]) -> None:
         self.owner = owner
         if not items:
             self.hide()
             return
-        if items != getattr(self, "_items", None):
-            self.set_options(
-                Option(Text.assemble((c, "bold"),
-                                     (f"  {counts[c]}" if counts.get(c) else "", "dim")),
-                       id=f"s{i}")
-                for i, c in enumerate(items)
-            )
-            self._items = items
-        self.highlighted = 0
+        self._items, self._counts, self._highlighted = items, counts, 0
+        screen = self.screen
+        width = max(24, min(60, max(len(c) for c in items) + 10))
+        height = len(items) + 2
         region = owner.region
-        screen_h = self.screen.size.height if self.screen else 24
-        width = max(24, min(60, max(len(c) for c in items) + 8))
-        height = min(len(items), 8) + 2
         y = region.bottom
-        if y + height > screen_h - 1:
+        if y + height > screen.size.height - 1:
             y = max(0, region.y - height)
-        x = max(0, min(region.x, (self.screen.size.width if self.screen else 80) - width))
-        if getattr(self, "_geometry", None) != (x, y, width):
-            self._geometry = (x, y, width)
+        x = max(0, min(region.x, screen.size.width - width))
+        if self._geometry != (x, y, width, height):  # a layout only when the box moves
+            self._geometry = (x, y, width, height)
             self.styles.width = width
+            self.styles.height = height
             self.styles.offset = (x, y)
-        if not self.display:
-            self.display = True
+        self._paint()
+        if not self.visible:  # visibility, unlike display, needs no layout
+            self.visible = True
 
     def hide(self) -> None:
-        if self.display:
-            self.display = False
+        if self.visible:
+            self.visible = False
         self.owner = None
 
     @property
     def open(self) -> bool:
-        return bool(self.display) and self.owner is not None
+        return self.visible and self.owner is not None
 
     def current(self) -> str | None:
-        if self.highlighted is None or not getattr(self, "_items", None):
+        if self._highlighted is None or not self._items:
             return None
-        return self._items[self.highlighted]
+        return self._items[self._highlighted]
 
-    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
-        event.stop()
-        if self.owner is not None:
-            self.owner.accept(self._items[event.option_index])
+    def on_click(self, event: events.Click) -> None:
+        row = event.y - 1  # below the top border
+        if self.owner is not None and 0 <= row < len(self._items):
+            self.owner.accept(self._items[row])
 
 
 # A source gives (counts, boosted-first) for a completion kind.
@@ -207,7 +234,7 @@ class CompletingInput(QuietInput):
     # --- keys ---------------------------------------------------------------
     def _open_list(self) -> SuggestionList | None:
         box = self.suggestions
-        return box if box is not None and box.owner is self and box.display else None
+        return box if box is not None and box.owner is self and box.visible else None
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action in ("complete_accept", "complete_close"):
@@ -246,7 +273,10 @@ class CompletingInput(QuietInput):
         super()._watch_value(value)
         # Typing opens the list; a value set by code (loading a unit) does not.
         if self.has_focus and not self._suppress:
-            self.call_later(self.refresh_suggestions)  # after the cursor has moved
+            if self.kind == "relation":
+                self.call_later(self.refresh_suggestions)  # it needs the moved cursor
+            else:
+                self.refresh_suggestions()  # now: one screen update per keystroke
 
     def set_quietly(self, value: str) -> None:
         self._suppress = True

@@ -12,11 +12,13 @@ start or end field as if typed, and :meth:`UnitEditor.times` reads them.
 
 from __future__ import annotations
 
+import asyncio
 from typing import Literal
 
 from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
+from textual.await_complete import AwaitComplete
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widget import Widget
 from textual.widgets import Checkbox, Input, Static
@@ -47,12 +49,27 @@ class FieldInput(CompletingInput):
                          classes=classes, compact=True, disabled=disabled)
         self.path = path
 
+    def _watch_value(self, value: str) -> None:
+        super()._watch_value(value)
+        # Straight to the editor, not through Input.Changed: the diagnostics then land
+        # in the same screen update as the keystroke (a message hop costs a frame).
+        for node in self.ancestors:
+            if isinstance(node, UnitEditor):
+                node.field_changed(self.path, value)
+                break
+
 
 class MovedBox(Checkbox):
+    """The indexed dialect's motion flag, shown as the file writes it: 1 or 0."""
+
     def __init__(self, path: Path, value: bool, disabled: bool = False) -> None:
         super().__init__("moved", value, compact=True, disabled=disabled,
                          tooltip="motion flag: 1 when the object moves in this unit")
         self.path = path
+
+    @property
+    def BUTTON_INNER(self) -> str:  # Textual's name for the button's face
+        return "1" if self.value else "0"
 
 
 class Marker(Static):
@@ -69,15 +86,36 @@ class Marker(Static):
         self.severity = severity
         self.set_class(severity == "error", "-error")
         self.set_class(severity == "warning", "-warning")
-        self.update("✗" if severity == "error" else "!" if severity == "warning" else " ")
+        self.update("✗" if severity == "error" else "!" if severity == "warning" else " ",
+                    layout=False)  # one cell, always
 
 
-def update_if_changed(widget: Static, content) -> None:
-    """``Static.update`` re-lays out the screen; skip it when nothing changed."""
+def update_if_changed(widget: Static, content, *, fixed: bool = False) -> None:
+    """``Static.update`` re-lays out the whole screen: skip it when nothing changed,
+    and skip the layout when the size cannot change (``fixed``, or unwrapped text with
+    as many lines as before)."""
     key = content.markup if isinstance(content, Text) else str(content)
-    if getattr(widget, "_shown_key", None) != key:
-        widget._shown_key = key
-        widget.update(content)
+    old = getattr(widget, "_shown_key", None)
+    if old == key:
+        return
+    widget._shown_key = key
+    lines = _height(widget, content)
+    same_size = fixed or (old is not None and lines is not None
+                          and getattr(widget, "_shown_lines", None) == lines)
+    widget._shown_lines = lines
+    widget.update(content, layout=not same_size)
+
+
+def _height(widget: Static, content) -> int | None:
+    """Lines ``content`` takes in ``widget`` as it is now (None: unknown)."""
+    if not isinstance(content, Text):
+        return None
+    if content.no_wrap:
+        return content.plain.count("\n") + 1
+    width = widget.content_region.width
+    if width <= 0 or not widget.is_mounted:
+        return None
+    return len(content.wrap(widget.app.console, width))
 
 
 def _expand(line: str, stop: int = 4) -> str:
@@ -146,6 +184,8 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         self.check: DraftCheck | None = None
         self._baseline: list[str] | None = None  # the lines as loaded, to tell edits
         self._focus_path: Path | None = None
+        self._building = False
+        self._build_lock: asyncio.Lock | None = None
         self._blocks_version = 0
 
     # --- layout ----------------------------------------------------------
@@ -180,27 +220,28 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         return self.doc is not None and self.doc.read_only
 
     # --- binding to a document ----------------------------------------------
-    def bind(self, session, doc) -> None:
+    # Each of these rebuilds the rows and returns an optionally-awaitable: key actions
+    # await it, so keys typed right after land in the new rows.
+    def bind(self, session, doc) -> AwaitComplete:
         self.session, self.doc = session, doc
         if doc is None:
             self.index = self.insert_at = None
             self.draft = _default_draft()
-        elif doc.units:
-            self.load_unit(0 if self.index is None else min(self.index, len(doc.units) - 1))
-            return
-        else:
-            self.new_unit(0)
-            return
-        self._rebuild()
+            return self._rebuild()
+        if doc.units:
+            return self.load_unit(0 if self.index is None else min(self.index,
+                                                                    len(doc.units) - 1))
+        return self.new_unit(0)
 
-    def load_unit(self, index: int) -> None:
+    def load_unit(self, index: int, focus: Path | None = None) -> AwaitComplete:
         assert self.doc is not None
         self.index, self.insert_at = index, None
         self.draft = draft_from_unit(self.doc.units[index])
         self._set_baseline()
-        self._rebuild()
+        return self._rebuild(focus)
 
-    def new_unit(self, insert_at: int | None = None, draft: UnitDraft | None = None) -> None:
+    def new_unit(self, insert_at: int | None = None, draft: UnitDraft | None = None,
+                 focus: Path | None = None) -> AwaitComplete:
         n = len(self.doc.units) if self.doc is not None else 0
         self.index = None
         self.insert_at = n if insert_at is None else max(0, min(insert_at, n))
@@ -208,10 +249,10 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         self._baseline = [] if draft is not None else None
         if draft is None:
             self._set_baseline()
-            self._focus_path = None
-        self._rebuild()
+        return self._rebuild(focus)
 
-    def load_draft(self, draft: UnitDraft, index: int | None, insert_at: int | None) -> None:
+    def load_draft(self, draft: UnitDraft, index: int | None,
+                   insert_at: int | None) -> AwaitComplete:
         """Put back a journalled draft (its ``like`` is the unit it edits)."""
         self.index, self.insert_at = index, insert_at
         self.draft = draft
@@ -219,7 +260,7 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         if index is not None and self.doc is not None and index < len(self.doc.units):
             original = draft_from_unit(self.doc.units[index])
             self._baseline = self._lines_of(original)
-        self._rebuild()
+        return self._rebuild()
 
     def _lines_of(self, draft: UnitDraft) -> list[str]:
         if self.session is None or self.doc is None:
@@ -248,21 +289,25 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         if which not in ("start", "end"):
             raise ValueError(f"which must be 'start' or 'end', not {which!r}")
         field = self._field(("motion", which))
-        if field is not None:
-            field.set_quietly(text)
-        setattr(self.draft, which, text)
-        self.revalidate()
-        self.post_message(DraftChanged())
+        if field is not None and field.value != text:
+            field.set_quietly(text)  # the field tells field_changed, as typing does
+        else:
+            self.field_changed(("motion", which), text)
 
     # --- rebuilding the rows -----------------------------------------------
-    def _rebuild(self) -> None:
+    def _rebuild(self, focus: Path | None = None) -> AwaitComplete:
         self._blocks_version += 1
-        version = self._blocks_version
+        if focus is not None:
+            self._focus_path = focus
         self._building = True
+        return AwaitComplete(self._build(self._blocks_version))
 
-        async def build() -> None:
-            if version != self._blocks_version:
-                return
+    async def _build(self, version: int) -> None:
+        if self._build_lock is None:
+            self._build_lock = asyncio.Lock()
+        async with self._build_lock:
+            if version != self._blocks_version or not self.is_mounted:
+                return  # a later rebuild does the work
             for side, box_id, objs in (("in", "#inputs", self.draft.inputs),
                                        ("out", "#outputs", self.draft.outputs)):
                 box = self.query_one(box_id, Vertical)
@@ -286,13 +331,13 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             self.revalidate()
             self._update_title()
             self._building = False
+            if hasattr(self.app, "update_title"):
+                self.app.update_title()  # the app's title says whether edits are unsaved
             if self._focus_path is not None:
                 w = self._field(self._focus_path)
+                self._focus_path = None
                 if w is not None:
-                    w.focus()
-                    self._focus_path = None
-
-        self.call_later(build)
+                    self.screen.set_focus(w)  # now, not after the keys already queued
 
     def _field(self, path: Path) -> Widget | None:
         for w in self.query(FieldInput):
@@ -307,7 +352,8 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
     def _update_title(self) -> None:
         title = self.query_one("#editor-title", Static)
         if self.doc is None:
-            update_if_changed(title, "No file open: ctrl+o opens one, ctrl+t creates one")
+            update_if_changed(title, "No file open: ctrl+o opens one, ctrl+t creates one",
+                              fixed=True)
             return
         n = len(self.doc.units)
         if self.index is None:
@@ -320,7 +366,7 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             text += "  [read-only]"
         elif self.dirty:
             text += "  (edited)"
-        update_if_changed(title, text)
+        update_if_changed(title, text, fixed=True)
 
     # --- the draft follows the fields ----------------------------------------
     def _set(self, path: Path, value) -> bool:
@@ -347,17 +393,16 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             setattr(s, attr, value)
         return changed
 
-    @on(Input.Changed)
-    def _field_changed(self, event: Input.Changed) -> None:
-        if isinstance(event.input, FieldInput) and self._set(event.input.path, event.value):
+    def field_changed(self, path: Path, value) -> None:
+        """A field's value changed (typed, pasted, or set by code such as a mark)."""
+        if self._set(path, value):
             self.revalidate()
             self.post_message(DraftChanged())
 
     @on(Checkbox.Changed)
     def _moved_changed(self, event: Checkbox.Changed) -> None:
-        if isinstance(event.checkbox, MovedBox) and self._set(event.checkbox.path, event.value):
-            self.revalidate()
-            self.post_message(DraftChanged())
+        if isinstance(event.checkbox, MovedBox):
+            self.field_changed(event.checkbox.path, event.value)
 
     @on(Input.Submitted)
     def _next_field(self, event: Input.Submitted) -> None:
@@ -424,26 +469,25 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
     def _objs(self, side: str) -> list[ObjectDraft]:
         return self.draft.inputs if side == "in" else self.draft.outputs
 
-    def _structure_changed(self, focus: Path | None) -> None:
-        self._focus_path = focus
-        self._rebuild()
+    async def _structure_changed(self, focus: Path | None) -> None:
         self.post_message(DraftChanged())
+        await self._rebuild(focus)
 
     # --- actions -------------------------------------------------------------
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         edits = {"add_object", "add_state", "duplicate_object", "remove_row", "toggle_moved"}
         return not (self.read_only and action in edits)
 
-    def action_add_object(self, side: str) -> None:
+    async def action_add_object(self, side: str) -> None:
         objs = self._objs(side)
         at = len(objs)
         where = self._focused_object()
         if where is not None and where[0] == side:
             at = where[1] + 1
         objs.insert(at, ObjectDraft(states=[StateDraft()]))
-        self._structure_changed((side, at, None, "label"))
+        await self._structure_changed((side, at, None, "label"))
 
-    def action_add_state(self) -> None:
+    async def action_add_state(self) -> None:
         where = self._focused_object()
         if where is None:
             self.notify("Put the cursor on an object first", severity="warning")
@@ -452,9 +496,9 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         states = self._objs(side)[j].states
         at = len(states) if k is None else k + 1
         states.insert(at, StateDraft())
-        self._structure_changed((side, j, at, "state"))
+        await self._structure_changed((side, j, at, "state"))
 
-    def action_duplicate_object(self) -> None:
+    async def action_duplicate_object(self) -> None:
         where = self._focused_object()
         if where is None:
             self.notify("Put the cursor on an object first", severity="warning")
@@ -466,12 +510,12 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             s.like = None
         if side == "in":  # an input usually reappears as an output, in a new state
             self.draft.outputs.append(copy)
-            self._structure_changed(("out", len(self.draft.outputs) - 1, None, "label"))
+            await self._structure_changed(("out", len(self.draft.outputs) - 1, None, "label"))
         else:
             self.draft.outputs.insert(j + 1, copy)
-            self._structure_changed(("out", j + 1, None, "label"))
+            await self._structure_changed(("out", j + 1, None, "label"))
 
-    def action_remove_row(self) -> None:
+    async def action_remove_row(self) -> None:
         where = self._focused_object()
         if where is None:
             return
@@ -485,7 +529,7 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             if not objs:
                 objs.append(ObjectDraft(states=[StateDraft()]))
             focus = (side, max(0, j - 1), None, "label")
-        self._structure_changed(focus)
+        await self._structure_changed(focus)
 
     def action_toggle_moved(self) -> None:
         where = self._focused_object()
@@ -497,14 +541,13 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         if isinstance(box, MovedBox):
             box.value = not o.moved  # posts Changed, which updates the draft
 
-    def chain_from(self, prev_i: int) -> None:
+    def chain_from(self, prev_i: int) -> AwaitComplete:
         """A new unit after unit ``prev_i`` whose inputs are its outputs."""
         assert self.doc is not None
         draft = chain_draft(self.doc.units[prev_i])
         draft.outputs = [ObjectDraft(states=[StateDraft()])]
-        self.new_unit(prev_i + 1, draft)
-        self._focus_path = ("motion", "label")
         self.post_message(DraftChanged())
+        return self.new_unit(prev_i + 1, draft, focus=("motion", "label"))
 
     def previous_index(self) -> int | None:
         """The unit a chained unit follows: the one edited, or the one before a new unit."""
@@ -515,20 +558,22 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
         at = self.insert_at if self.insert_at is not None else len(self.doc.units)
         return at - 1 if at > 0 else None
 
-    def action_revert(self) -> None:
-        if self.index is not None and self.doc is not None and self.index < len(self.doc.units):
-            self.load_unit(self.index)
-        else:
-            self.new_unit(self.insert_at)
+    async def action_revert(self) -> None:
         self.post_message(DraftChanged())
+        if self.index is not None and self.doc is not None and self.index < len(self.doc.units):
+            await self.load_unit(self.index)
+        else:
+            await self.new_unit(self.insert_at)
+
+    def first_path(self) -> Path:
+        return ("in", 0, None, "label") if self.draft.inputs else ("motion", "label")
 
     def focus_first(self) -> None:
-        if getattr(self, "_building", False):  # rows are being mounted: focus when done
-            first = ("in", 0, None, "label") if self.draft.inputs else ("motion", "label")
-            self._focus_path = self._focus_path or first
+        if self._building:  # rows are being mounted: focus when they are
+            self._focus_path = self._focus_path or self.first_path()
             return
         fields = [w for w in self.query(FieldInput) if not w.disabled and w.display]
         if fields:
-            fields[0].focus()
+            self.screen.set_focus(fields[0])
         else:
             self.focus()

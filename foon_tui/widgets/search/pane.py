@@ -16,6 +16,7 @@ from textual.widgets.option_list import Option
 
 from ...messages import SearchRequested, ShowProvenance
 from ..editor.completion import CompletingInput
+from ..universal.pane import short_path
 
 ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")
 
@@ -85,7 +86,7 @@ from. A unit saved a moment ago is searched too.
     def set_kitchens(self, names: list[str]) -> None:
         sel = self.query_one("#kitchen", Select)
         current = self.kitchen
-        sel.set_options([(n, n) for n in names])
+        sel.set_options([(short_path(n), n) for n in names])
         if names:
             sel.value = current if current in names else names[0]
 

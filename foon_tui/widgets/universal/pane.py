@@ -10,6 +10,16 @@ from textual.widgets import Static
 from ...model import FunctionalUnit, Provenance
 
 
+def short_path(path: str | None) -> str:
+    """A workspace-relative name as it is; an absolute one as …/folder/file."""
+    if not path:
+        return "<unknown>"
+    if not path.startswith("/"):
+        return path
+    parts = path.rstrip("/").split("/")
+    return "…/" + "/".join(parts[-2:]) if len(parts) > 3 else path
+
+
 class UniversalPane(Vertical):
     HELP = """\
 **Universal FOON.** The base universal FOON merged with every saved subgraph of
@@ -32,7 +42,7 @@ from. Below: where the selected unit (or search step) was written.
         t.append(" objects  ")
         t.append(f"{stats.motions:,}", style="bold")
         t.append(" motions\n")
-        base = ", ".join(base_files) if base_files else "none"
+        base = ", ".join(short_path(f) for f in base_files) if base_files else "none"
         t.append(f"base: {base} + {subgraph_files} subgraph files", style="dim")
         self.query_one("#counts", Static).update(t)
 
@@ -52,7 +62,7 @@ from. Below: where the selected unit (or search step) was written.
         if not provenance:
             t.append("\n  not in the universal FOON (not saved yet)", style="dim")
         for p in provenance:
-            t.append(f"\n  {p.file or '<unknown>'}:{p.line or 0}")
+            t.append(f"\n  {short_path(p.file)}:{p.line or 0}")
             if p.source:
                 t.append(f"  {p.source}", style="dim")
         box.update(t)

@@ -287,7 +287,7 @@ A plain `time<TAB>text` log is followed while another program writes it.
         if not self.cues:
             if y != 0:
                 return Strip.blank(width, base)
-            text = self._empty_text()
+            text = "  " + self._empty_text()
             style = base + self.get_component_rich_style("timelog--empty")
             return Strip([Segment(text, style)]).adjust_cell_length(width, base)
         if row >= len(self.cues):
