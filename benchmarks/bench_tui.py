@@ -145,6 +145,29 @@ async def keystrokes(root: Path, n: int) -> None:
           f"{fig(checks)} ms")
 
 
+def big_file_checks(root: Path) -> None:
+    """The check per keystroke on the largest FOON-111 file (whole-file validation)."""
+    from foon_tui.editing import draft_from_unit
+    from foon_tui.session import Session
+    from foon_tui.workspace import open_workspace
+
+    if not FOON111.is_dir():
+        return
+    biggest = max(FOON111.glob("*.txt"), key=lambda f: f.stat().st_size)
+    s = Session(open_workspace(root))
+    s.load()
+    doc = s.open(biggest)
+    times = []
+    for i in range(len(doc.units)):
+        draft = draft_from_unit(doc.units[i])
+        t0 = time.perf_counter()
+        s.check(doc, draft, i)
+        times.append((time.perf_counter() - t0) * 1000)
+    print(f"  the check on the largest FOON-111 file ({biggest.name}, {len(doc.units)} units, "
+          f"{len(doc.result.text_lines)} lines): median {statistics.median(times):.1f}, "
+          f"max {max(times):.1f} ms")
+
+
 def saves(root: Path, n: int) -> None:
     from foon_tui.editing import draft_from_unit
     from foon_tui.session import Session
@@ -186,6 +209,7 @@ def main() -> int:
               f"base universal {UNIVERSAL}")
         first_paint(root, args.runs)
         asyncio.run(keystrokes(root, args.keys))
+        big_file_checks(root)
         saves(root, args.saves)
     return 0
 

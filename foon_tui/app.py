@@ -41,6 +41,7 @@ from textual.widget import Widget
 from textual.widgets import Static
 
 from .document import ConflictError, Document, ReadOnlyError, conflict_copy_path
+from .editing import FULL_CHECK_LIMIT
 from .journal import Journal, draft_from_json, draft_to_json
 from .keymap import APP, GROUPS, bindings, check_keymap, effective_keys
 from .messages import DraftChanged, EditUnit, SearchRequested, ShowProvenance, UnitHighlighted
@@ -114,6 +115,7 @@ class FoonApp(App):
         self.selected: int | None = None
         self.timings: dict[str, float] = {"created": time.perf_counter()}
         self.last_save: SaveReport | None = None
+        self.file_diagnostics: list = []  # of the open file, as `foon validate` gives them
         self._drafts: dict[str, tuple] = {}  # per file: (draft, index, insert_at) when away
         self._journal_timer = None
         self._warned_disk: set[str] = set()
@@ -307,20 +309,38 @@ class FoonApp(App):
             pass
 
     def refresh_units(self, keep: int | None = None) -> None:
-        if self.doc is None:
+        """Re-check the open file and redraw its unit list with the markers."""
+        doc = self.doc
+        if doc is None:
             return
-        result, diags = self.session.file_diagnostics(self.doc)
-        self.file_diagnostics = diags
-        self.units_pane.show(self.doc, diags, result.unit_spans, keep=keep)
+        if len(doc.units) > FULL_CHECK_LIMIT:  # a huge file: check it off the UI thread
+            self.units_pane.show(doc, getattr(self, "file_diagnostics", []),
+                                 doc.result.unit_spans, keep=keep)
+            self._check_file_worker(doc, keep)
+        else:
+            result, diags = self.session.file_diagnostics(doc)
+            self._show_units(doc, result, diags, keep)
         self.update_title()
 
-    def open_path(self, path: Path) -> None:
-        try:
-            doc = self.session.open(Path(path))
-        except OSError as exc:
-            self.notify(f"{path}: {exc}", severity="error")
+    def _show_units(self, doc: Document, result, diags, keep: int | None) -> None:
+        if doc is not self.doc:
             return
-        self.show_document(doc)
+        self.file_diagnostics = diags
+        self.units_pane.show(doc, diags, result.unit_spans, keep=keep)
+
+    @work(thread=True, exclusive=True, group="check-file")
+    def _check_file_worker(self, doc: Document, keep: int | None) -> None:
+        result, diags = self.session.file_diagnostics(doc)
+        self.call_from_thread(self._show_units, doc, result, diags, keep)
+
+    def open_path(self, path: Path) -> None:
+        """Open (or switch to) a subgraph file; the file is read in a worker."""
+        self._open_worker(Path(path))
+
+    @work(thread=True, exclusive=True, group="open")
+    def _open_worker(self, path: Path) -> None:
+        doc = self.session.open(path)  # never raises: an unreadable file opens read-only
+        self.call_from_thread(self.show_document, doc)
 
     # --- completion sources --------------------------------------------------
     def completion_source(self, kind: str):
@@ -780,18 +800,19 @@ class FoonApp(App):
 
     # --- panes ---------------------------------------------------------------------
     def action_focus_pane(self, name: str) -> None:
-        if name in ("search", "universal") and not self.side_visible:
+        if name in ("search", "steps") and not self.side_visible:
             self.action_toggle_pane("side")
         if name == "units" and not self.units_visible:
             self.action_toggle_pane("units")
+        # set_focus now, not focus() later: keys typed ahead go to the new pane
         if name == "units":
-            self.units_pane.units_list.focus()
+            self.screen.set_focus(self.units_pane.units_list)
         elif name == "editor":
             self.editor.focus_first()
         elif name == "search":
-            self.query_one("#goal").focus()
-        elif name == "universal":
-            self.search_pane.query_one("#steps").focus()
+            self.screen.set_focus(self.query_one("#goal"))
+        elif name == "steps":
+            self.screen.set_focus(self.search_pane.query_one("#steps"))
 
     def action_toggle_pane(self, name: str) -> None:
         if name == "units":
@@ -851,7 +872,7 @@ class FoonApp(App):
         if lists:
             targets["Units"] = lists.first()
         for group, specs in GROUPS.items():
-            target = targets.get(group)
+            target = targets.get(group) or self._binding_owner({s.id for s in specs})
             if target is None:
                 continue
             for s in specs:
@@ -860,6 +881,13 @@ class FoonApp(App):
                 title = s.description if group == "App" else f"{group}: {s.description}"
                 yield SystemCommand(title, f"{s.help}  [{effective_keys(s, keymap)}]",
                                     partial(self._palette_run, target, s.action))
+
+    def _binding_owner(self, ids: set[str]) -> Widget | None:
+        """The widget whose bindings carry these ids (a pane added with keymap.register)."""
+        for node in self.screen.query("*"):
+            if any(getattr(b, "id", None) in ids for b in getattr(type(node), "BINDINGS", ())):
+                return node
+        return None
 
     def _palette_run(self, target, action: str) -> None:
         self.call_later(target.run_action, action)

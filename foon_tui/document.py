@@ -15,12 +15,11 @@ unknown line kind or a second motion in one unit): saving it would lose text.
 from __future__ import annotations
 
 import hashlib
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 from .atomic import write_atomic
-from .model import Dialect, FunctionalUnit, Header, ObjectNode, State, Subgraph
+from .model import Dialect, FunctionalUnit, Header, Subgraph
 from .parse import ParseResult, parse_bytes
 from .write import write_text
 
@@ -132,60 +131,6 @@ def combine_ids(per_file) -> dict[str, dict[str, int]]:
             for label, ident in labels.items():
                 into.setdefault(label, ident)
     return hints
-
-
-def workspace_id_hints(results: list[ParseResult]) -> dict[str, dict[str, int]]:
-    return combine_ids(file_ids(r.subgraph) for r in results)
-
-
-def assign_ids(unit: FunctionalUnit, dialect: Dialect, alloc: IdAllocator | None,
-               like: FunctionalUnit | None = None) -> FunctionalUnit:
-    """Give every node of ``unit`` an id consistent with the file (or none, un-indexed).
-
-    A node whose label is unchanged from ``like`` (the unit being edited) keeps its id.
-    """
-    if dialect == "unindexed" or alloc is None:
-        return _strip_ids(unit)
-    old_objects = {o.label: o.id for o in (*(like.inputs if like else ()),
-                                            *(like.outputs if like else ())) if o.id is not None}
-    old_states = {s.label: s.id for o in (*(like.inputs if like else ()),
-                                           *(like.outputs if like else ()))
-                  for s in o.states if s.id is not None}
-
-    def state(s: State) -> State:
-        ident = old_states.get(s.label)
-        return s if s.id is not None and s.id == ident else s.model_copy(
-            update={"id": ident if ident is not None else alloc.get("S", s.label)})
-
-    def obj(o: ObjectNode) -> ObjectNode:
-        ident = old_objects.get(o.label)
-        if ident is None or o.id != ident:
-            ident = ident if ident is not None else alloc.get("O", o.label)
-        return o.model_copy(update={"id": ident, "states": tuple(state(s) for s in o.states),
-                                    "motion_flag": bool(o.motion_flag)})
-
-    motion = unit.motion
-    if motion is not None:
-        keep = like.motion.id if like and like.motion and like.motion.label == motion.label else None
-        ident = keep if keep is not None else alloc.get("M", motion.label)
-        if motion.id != ident:
-            motion = motion.model_copy(update={"id": ident})
-    return unit.model_copy(update={
-        "inputs": tuple(obj(o) for o in unit.inputs),
-        "outputs": tuple(obj(o) for o in unit.outputs),
-        "motion": motion,
-    })
-
-
-def _strip_ids(unit: FunctionalUnit) -> FunctionalUnit:
-    def obj(o: ObjectNode) -> ObjectNode:
-        return o.model_copy(update={
-            "id": None, "states": tuple(s.model_copy(update={"id": None}) for s in o.states)})
-
-    motion = unit.motion.model_copy(update={"id": None}) if unit.motion else None
-    return unit.model_copy(update={"inputs": tuple(obj(o) for o in unit.inputs),
-                                   "outputs": tuple(obj(o) for o in unit.outputs),
-                                   "motion": motion})
 
 
 @dataclass(frozen=True, slots=True)
@@ -361,10 +306,3 @@ def conflict_copy_path(path: Path, stamp: str) -> Path:
         if name.endswith(suffix):
             return path.with_name(f"{name[: -len(suffix)]}.mine-{stamp}{suffix}")
     return path.with_name(f"{name}.mine-{stamp}")
-
-
-def same_file(a: Path, b: Path) -> bool:
-    try:
-        return os.path.samefile(a, b)
-    except OSError:
-        return a.resolve() == b.resolve()

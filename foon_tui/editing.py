@@ -18,7 +18,7 @@ from typing import Literal
 
 from .diagnostics import Diagnostic
 from .model import Dialect, FunctionalUnit, ObjectNode, State, Subgraph
-from .parse import ParseResult, parse_text, reading_of
+from .parse import ParseResult, parse_text
 from .times import is_assumed
 from .write import render_object_line, render_state, write_text
 
@@ -279,7 +279,3 @@ def _first_line_guess(sub: Subgraph, at: int, editing: bool) -> int:
         n = prev.provenance[0].line + sum(1 + len(o.states) for o in (*prev.inputs, *prev.outputs))
         return n + 2
     return 1
-
-
-def file_reading(result: ParseResult):
-    return reading_of(result)

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from textual.message import Message
 
 from .model import FunctionalUnit
@@ -36,12 +34,6 @@ class ShowProvenance(Message):
         super().__init__()
         self.unit = unit
         self.title = title
-
-
-class OpenFile(Message):
-    def __init__(self, path: Path) -> None:
-        super().__init__()
-        self.path = path
 
 
 class SearchRequested(Message):

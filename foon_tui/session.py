@@ -181,11 +181,14 @@ class Session:
 
     # --- documents -------------------------------------------------------------
     def open(self, path: Path) -> Document:
+        """The open document of ``path``, reading it on first use (from a worker)."""
         shown = self.display(path)
-        doc = self.documents.get(shown)
+        with self.lock:
+            doc = self.documents.get(shown)
         if doc is None:
             doc = Document.open(path, shown)
-            self.documents[shown] = doc
+            with self.lock:
+                doc = self.documents.setdefault(shown, doc)
         return doc
 
     def new_document(self, name: str, *, source: str | None = None,

@@ -7,6 +7,7 @@ back. Needs tmux (CI installs it); skipped without it, failed under CI=true.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shlex
 import signal
@@ -46,6 +47,7 @@ class Tmux:
                f"-m foon_tui tui {shlex.quote(str(self.root))}")
         w, h = self.size
         self.run("new-session", "-d", "-s", self.name, "-x", str(w), "-y", str(h), cmd)
+        self.socket_path = self.run("display-message", "-p", "#{socket_path}").strip()
 
     def pid(self) -> int:
         return int(self.run("list-panes", "-t", self.name, "-F", "#{pane_pid}").split()[0])
@@ -86,6 +88,10 @@ class Tmux:
 
     def close(self) -> None:
         self.run("kill-server", check=False)
+        path = getattr(self, "socket_path", "")
+        if path and os.path.basename(path) == self.socket:
+            with contextlib.suppress(OSError):
+                os.unlink(path)  # tmux leaves the socket file behind
 
 
 def wait_file(path, needle: str, timeout: float = 20.0) -> str:

@@ -445,10 +445,14 @@ async def test_help_palette_and_every_action_has_a_command(tmp_path):
 async def test_keymap_remapped_in_foon_toml(tmp_path):
     root = demo_copy(tmp_path)
     cfg = root / "foon.toml"
-    cfg.write_text(cfg.read_text().replace('# save = "ctrl+s"', 'save = "f10"'))
+    cfg.write_text(cfg.read_text().replace('# save = "ctrl+s"', 'save = "f10"\nadd-state = "alt+a"'))
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
+        app.screen.set_focus(app.editor._field(("in", 0, None, "label")))
+        await pilot.press("alt+a")  # an editor key, remapped too
+        await settle(pilot)
+        assert len(app.editor.draft.inputs[0].states) == 2
         await type_in(pilot, ("motion", "end"), "0:08")
         await pilot.press("ctrl+s")  # no longer bound
         await settle(pilot)

@@ -37,7 +37,7 @@ def test_edits_that_reached_the_file_are_not_offered(tmp_path):
 
 
 def test_big_journals_are_compacted_to_their_last_record(tmp_path, monkeypatch):
-    import foon_tui.journal as journal
+    from foon_tui import journal
 
     monkeypatch.setattr(journal, "COMPACT_BYTES", 200)
     j = Journal(tmp_path / "journal")

@@ -67,8 +67,10 @@ class Host(VideoActions, App):
     BINDINGS = bindings(VIDEO)
 
     def __init__(self, settings: VideoSettings, root: Path, *, video: Path | None = None,
-                 fmt: TimeFormat = TimeFormat.MSS, sources: tuple[str, ...] = ()) -> None:
+                 fmt: TimeFormat = TimeFormat.MSS, sources: tuple[str, ...] = (),
+                 early: bool = False) -> None:
         super().__init__()
+        self.early = early
         self.settings = settings
         self.root = root
         self.video = video
@@ -78,11 +80,16 @@ class Host(VideoActions, App):
     def compose(self) -> ComposeResult:
         yield Input(id="start", placeholder="start")
         yield Input(id="end", placeholder="end")
-        yield VideoPane(self.settings, root=self.root, target=self.target, headless=True,
-                        poll_interval=0.1, video_dirs=[self.root / "videos"])
+        pane = VideoPane(self.settings, root=self.root, target=self.target, headless=True,
+                         poll_interval=0.1, video_dirs=[self.root / "videos"])
+        if self.early:  # the video chosen before the pane is mounted
+            pane.show_for(self.root / "subgraphs" / "a.txt", self.sources)
+        yield pane
 
     def on_mount(self) -> None:
         pane = self.query_one(VideoPane)
+        if self.early:
+            return
         if self.video is not None:
             pane.choose_video(self.video)
         else:
@@ -196,6 +203,18 @@ async def test_clock_transport_and_speed(workspace: Path) -> None:
         assert status(app).startswith("▶")
         await press(pilot, pane, "alt+k")
         assert await client.get_property("pause") is True
+
+
+@pytest.mark.mpv
+async def test_a_video_found_before_the_pane_is_mounted_is_loaded(workspace: Path) -> None:
+    (workspace / "videos" / "clip.srt").write_text("1\n00:00:01,000 --> 00:00:02,000\nhi\n")
+    app = Host(VideoSettings(), workspace, sources=("videos/clip.mp4",), early=True)
+    async with app.run_test(size=(100, 24)) as pilot:
+        pane = app.query_one(VideoPane)
+        await loaded(pilot, pane)
+        view = app.query_one(TimelogView)
+        await until(pilot, lambda: len(view.cues) == 1, "the log")
+        assert not pane.has_class("-no-log")
 
 
 @pytest.mark.mpv

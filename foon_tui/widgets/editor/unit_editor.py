@@ -277,10 +277,6 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
             return False
         return self.check.lines != self._baseline
 
-    @property
-    def editing_new(self) -> bool:
-        return self.index is None
-
     def times(self) -> tuple[str, str]:
         return self.draft.start, self.draft.end
 

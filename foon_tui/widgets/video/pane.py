@@ -133,6 +133,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     VideoPane > #video-timeline { margin: 0 1; }
     VideoPane > #video-log-title { height: 1; padding: 0 1; background: $boost; }
     VideoPane > TimelogView { height: 8; }
+    VideoPane.-no-log > #video-log-title, VideoPane.-no-log > TimelogView { display: none; }
     """
 
     def __init__(
@@ -182,11 +183,19 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     def timelog_view(self) -> TimelogView:
         return self.query_one(TimelogView)
 
+    def fit(self, screen_height: int) -> None:
+        """Give the log a quarter of the screen: 3 rows at 24 lines, up to 10 on tall ones."""
+        rows = max(3, min(10, screen_height // 4 - 3))
+        self.timelog_view.styles.height = rows
+
     def on_mount(self) -> None:
+        self.set_class(self.timelog is None, "-no-log")
+        if self.timelog is not None:  # chosen before the pane was mounted
+            self.timelog_view.load(self.timelog)
         self.state = self.controller.probe()
         self._render_status()
         self._render_log_title()
-        if self.autostart:
+        if self.autostart or (self.video is not None and self.state.status != "not-installed"):
             self._spawn(self._start(), "starting mpv")
 
     async def _start(self) -> None:
@@ -224,12 +233,16 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         )
         if log != self.timelog:
             self.timelog = log
-            self.timelog_view.load(log)
-            self._log_info = ""
-            self._render_log_title()
+            if self.is_mounted:
+                self.set_class(log is None, "-no-log")  # no log: just the clock, saves rows
+                self.timelog_view.load(log)
+                self._log_info = ""
+                self._render_log_title()
         if video == self.video:
             return
         self.video = video
+        if not self.is_mounted:
+            return  # on_mount opens it
         self._render_status()
         if video is not None and self.state.status != "not-installed":
             self._spawn(self.controller.open(video), f"opening {video.name}")
