@@ -23,18 +23,10 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from .bundled import data_dir  # re-exported: tests and commands use it
+
 CONFIG_NAME = "foon.toml"
 STATE_DIR = ".foon"
-
-# Shipped tables and the demo live in the repository's data/ folder.
-_PACKAGE_DATA = Path(__file__).resolve().parent.parent / "data"
-
-
-def data_dir() -> Path:
-    """The bundled ``data/`` folder (``FOON_TUI_DATA`` overrides it)."""
-    env = os.environ.get("FOON_TUI_DATA")
-    return Path(env) if env else _PACKAGE_DATA
-
 
 CONFIG_TEMPLATE = """\
 # foon.toml: a FOON annotation workspace.

@@ -43,11 +43,11 @@ def test_core_and_cli_start_without_textual():
         "bad = [m for m in sys.modules if m == 'textual' or m.startswith('textual.')]; "
         "print(bad); sys.exit(1 if bad else 0)"
     )
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
 def test_module_entry_point_runs():
-    proc = subprocess.run([sys.executable, "-m", "foon_tui", "--version"],
+    proc = subprocess.run([sys.executable, "-m", "foon_tui", "--version"], check=False,
                           capture_output=True, text=True)
     assert proc.returncode == 0 and proc.stdout.startswith("foon-tui ")

@@ -12,9 +12,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..bundled import data_dir
 from ..model import KitchenItem, MotionRates
 
-DATA_DIR = Path(__file__).resolve().parent.parent.parent / "data"
+DATA_DIR = data_dir()
 NAMES = {
     "kitchen": ("kitchen.json",),
     "utensils": ("utensils.txt",),
