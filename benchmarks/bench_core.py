@@ -24,11 +24,11 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from foon_tui import parse  # noqa: E402
-from foon_tui.files import expand_paths, load  # noqa: E402
-from foon_tui.index import UniversalIndex  # noqa: E402
-from foon_tui.merge import merged_subgraph  # noqa: E402
-from foon_tui.write import write_text  # noqa: E402
+from foon_tui import parse
+from foon_tui.files import expand_paths, load
+from foon_tui.index import UniversalIndex
+from foon_tui.merge import merged_subgraph
+from foon_tui.write import write_text
 
 
 def clear_caches() -> None:
