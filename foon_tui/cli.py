@@ -31,6 +31,15 @@ class Formatter(argparse.RawDescriptionHelpFormatter):
     pass
 
 
+def add_command(
+    sub: argparse._SubParsersAction, name: str, *, help: str, description: str, epilog: str
+) -> argparse.ArgumentParser:
+    """A subcommand parser with the shared help layout (examples kept as written)."""
+    return sub.add_parser(
+        name, help=help, description=description, epilog=epilog, formatter_class=Formatter
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="foon",

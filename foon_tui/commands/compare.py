@@ -24,15 +24,15 @@ NOT_FOUND = "not found"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "compare",
         help="compare retrieval algorithms over a list of goals",
         description="Run retrieval algorithms on every goal of a goal list and tabulate the "
         "task trees' unit counts and average success rates.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     add_table_options(p)
     p.add_argument("--goals", required=True, metavar="GOALS.json",

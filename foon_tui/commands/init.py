@@ -19,15 +19,15 @@ Then run: foon tui my-workspace
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "init",
         help="create an annotation workspace",
         description="Create a workspace for 'foon tui': a documented foon.toml and the "
         "subgraphs/, videos/, logs/ and kitchens/ folders. Existing files are kept.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     p.add_argument("dir", nargs="?", default=".", metavar="DIR",
                    help="folder to create or fill (default: the current folder)")

@@ -19,15 +19,15 @@ file and line it was read from.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "merge",
         help="merge subgraphs into a universal FOON",
         description="Merge subgraph files, folders and universal FOONs into one universal FOON, "
         "without duplicate units.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default: stdout)")

@@ -15,14 +15,14 @@ examples:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "schema",
         help="write or check the JSON Schemas",
         description="The JSON Schemas in schemas/ are generated from the pydantic models.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     p.add_argument("name", nargs="?", help="print one schema (subgraph, object-list, ...)")
     mode = p.add_mutually_exclusive_group()

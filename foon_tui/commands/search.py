@@ -32,15 +32,15 @@ exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "search",
         help="retrieve a task tree for a goal",
         description="Search a universal FOON backwards from a goal object for a task tree "
         "the kitchen can make.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     add_table_options(p)
     goal = p.add_argument_group("goal (give --goal or --goal-json)")

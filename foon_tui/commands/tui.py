@@ -18,15 +18,15 @@ Unsaved edits are journalled and offered back after a crash.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "tui",
         help="annotate subgraphs in the terminal app",
         description="Open a workspace in the annotator app: write functional units, merge "
         "them live into the universal FOON, search it in a side pane.",
         epilog=EPILOG,
-        formatter_class=Formatter,
     )
     p.add_argument("workspace", nargs="?", metavar="WORKSPACE",
                    help="workspace folder or subgraph file (default: the current folder "

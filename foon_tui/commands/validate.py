@@ -37,17 +37,17 @@ class _UsageError(Exception):
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..cli import Formatter
+    from ..cli import add_command
     from ..diagnostics import CODES, Severity
 
     warnings = ", ".join(c for c, info in CODES.items() if info.severity is Severity.WARNING)
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "validate",
         help="check FOON files for syntax, structure, time and vocabulary problems",
         description="Check FOON subgraph or universal files, and folders of them, for\n"
         "syntax, structure, time, vocabulary and id problems.",
         epilog=EPILOG.format(warnings=warnings),
-        formatter_class=Formatter,
     )
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
     p.add_argument("--format", choices=("text", "json", "github"), default="text",
