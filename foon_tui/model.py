@@ -50,6 +50,15 @@ class cached_key:
 class _Value(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid", ignored_types=(cached_key,))
 
+    def model_copy(self, *, update=None, deep: bool = False):
+        # pydantic copies __dict__ whole, which would carry cached keys and renderings
+        # over to a value whose fields the update changed.
+        copied = super().model_copy(update=update, deep=deep)
+        fields = type(self).model_fields
+        for name in [n for n in copied.__dict__ if n not in fields]:
+            del copied.__dict__[name]
+        return copied
+
 
 class State(_Value):
     """One state of an object, e.g. ``chopped``, ``in [bowl]``, ``contains {salt,pepper}``."""

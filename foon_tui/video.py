@@ -27,15 +27,12 @@ import logging
 import os
 import shutil
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 from urllib.parse import unquote, urlparse
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
-
-from .marking import MAX_OFFSET_MS
 from .player.ipc import MpvClient, MpvError
 from .player.process import (
     INSTALL_HINT,
@@ -47,6 +44,7 @@ from .player.process import (
     make_private_dir,
 )
 from .timelog import marks_path_for
+from .workspace import VideoSection
 
 log = logging.getLogger(__name__)
 
@@ -64,36 +62,8 @@ MAX_RESTARTS = 3
 RESTART_WINDOW = 60.0
 
 
-class VideoSettings(BaseModel):
-    """The ``[video]`` section of ``foon.toml`` (paths relative to the workspace)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    reaction_offset_ms: int = Field(0, ge=-MAX_OFFSET_MS, le=MAX_OFFSET_MS)
-    video: str | None = None
-    timelog: str | None = None
-    mpv_socket: str | None = None
-    mpv_args: list[str] = Field(default_factory=list)
-    mpv: str | None = None
-    marks_log: bool = True
-
-    @field_validator("mpv_args", mode="before")
-    @classmethod
-    def _split_args(cls, value: Any) -> Any:
-        return value.split() if isinstance(value, str) else value
-
-    @field_validator("video", "timelog", "mpv_socket", "mpv", mode="before")
-    @classmethod
-    def _empty_is_none(cls, value: Any) -> Any:
-        return None if isinstance(value, str) and not value.strip() else value
-
-    @classmethod
-    def from_section(cls, section: BaseModel | Mapping[str, Any] | None) -> VideoSettings:
-        """From the parsed ``[video]`` table (a model or a plain mapping)."""
-        if section is None:
-            return cls()
-        data = section.model_dump() if isinstance(section, BaseModel) else dict(section)
-        return cls.model_validate(data)
+# The [video] section of foon.toml, validated where the rest of the file is.
+VideoSettings = VideoSection
 
 
 # ---------------------------------------------------------------------- finding files

@@ -24,6 +24,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from .bundled import data_dir  # re-exported: tests and commands use it
+from .marking import MAX_OFFSET_MS
 
 CONFIG_NAME = "foon.toml"
 STATE_DIR = ".foon"
@@ -64,9 +65,28 @@ new_files = "subgraphs"
 dir = ".foon/journal"
 
 [video]
+# The video pane plays the video with mpv (in its own window) and marks motion
+# times at the playhead. A subgraph's video is the local file its '# Source:'
+# header names (relative to the subgraph file or to this folder, or by file
+# name in the [workspace] videos folders); else the one below; alt+shift+v
+# chooses one in the app.
 # Milliseconds subtracted from every start/end mark taken at the playhead
-# (the annotator's reaction time).
+# (the annotator's reaction time; -10000..10000).
 reaction_offset_ms = 0
+# The video for subgraphs whose '# Source:' names no local file. Empty: none.
+video = ""
+# The timestamp log to follow (SRT, WebVTT or time<TAB>text). Empty: the
+# .srt/.vtt/.tsv/.log named like the video, beside it or in the logs folders,
+# else the marks log below.
+timelog = ""
+# Append every mark to <video name>.marks.tsv beside the video.
+marks_log = true
+# Attach to an mpv you started with 'mpv --input-ipc-server=PATH' instead of
+# starting one. Empty: start mpv on a socket in a private (0700) folder.
+mpv_socket = ""
+# The mpv program, and extra options for it, e.g. ["--vo=null"] or "--mute=yes".
+mpv = "mpv"
+mpv_args = []
 
 [keys]
 # Remap any key binding by its id; several keys are separated by commas.
@@ -118,10 +138,31 @@ class JournalSection(_Section):
     dir: str = ".foon/journal"
 
 
-class VideoSection(BaseModel):
-    # Open to keys added by the video pane (issue 5) without touching this model.
-    model_config = ConfigDict(extra="allow", frozen=True)
-    reaction_offset_ms: int = 0
+class VideoSection(_Section):
+    """``[video]``: the video pane's settings (:mod:`foon_tui.video` reads them)."""
+
+    reaction_offset_ms: int = Field(0, ge=-MAX_OFFSET_MS, le=MAX_OFFSET_MS)
+    video: str | None = None
+    timelog: str | None = None
+    marks_log: bool = True
+    mpv_socket: str | None = None
+    mpv: str = "mpv"
+    mpv_args: list[str] = Field(default_factory=list)
+
+    @field_validator("mpv_args", mode="before")
+    @classmethod
+    def _split_args(cls, value: Any) -> Any:
+        return value.split() if isinstance(value, str) else value
+
+    @field_validator("video", "timelog", "mpv_socket", mode="before")
+    @classmethod
+    def _empty_is_none(cls, value: Any) -> Any:
+        return None if isinstance(value, str) and not value.strip() else value
+
+    @field_validator("mpv", mode="before")
+    @classmethod
+    def _default_mpv(cls, value: Any) -> Any:
+        return "mpv" if isinstance(value, str) and not value.strip() else value
 
 
 class Config(_Section):

@@ -101,9 +101,14 @@ def _line(node, canonical: str, dialect: Dialect) -> str:
 
 
 def render_object(o: ObjectNode, dialect: Dialect) -> list[str]:
-    lines = [_line(o, render_object_line(o, dialect), dialect)]
-    lines.extend(_line(s, render_state(s, dialect), dialect) for s in o.states)
-    return lines
+    # Parsed objects are shared between units (and immutable), so each is rendered once.
+    slot = "_lines_" + dialect
+    cached = o.__dict__.get(slot)
+    if cached is None:
+        cached = [_line(o, render_object_line(o, dialect), dialect)]
+        cached.extend(_line(s, render_state(s, dialect), dialect) for s in o.states)
+        o.__dict__[slot] = cached
+    return cached
 
 
 def render_unit(u: FunctionalUnit, dialect: Dialect) -> list[str]:

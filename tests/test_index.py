@@ -79,3 +79,17 @@ def test_shared_universal_loads_as_exactly_2376_units(universal_file):
     assert sum(1 for u in ix if not u.outputs) == 1
     st = ix.stats()
     assert st.motions == 129 and st.units == 2376
+
+
+def test_an_edited_copy_gets_its_own_identity():
+    # keys are cached on the value; an edited copy must not inherit the old one
+    from foon_tui.write import render_object
+
+    o = obj("onion", State(label="whole"))
+    assert o.key == ("onion", (("whole", "", ()),))
+    render_object(o, "unindexed")
+    edited = o.model_copy(update={"label": "leek"})
+    assert edited.key[0] == "leek"
+    assert render_object(edited, "unindexed") == ["O\tleek", "S\twhole"]
+    u = unit("chop", [o], [o])
+    assert u.key != u.model_copy(update={"motion": Motion(label="dice")}).key

@@ -423,13 +423,14 @@ def test_finding_the_video_and_its_log(tmp_path: Path) -> None:
 
 
 def test_video_settings() -> None:
-    settings = VideoSettings.from_section({"reaction_offset_ms": 200, "mpv_args": "--mute=yes",
-                                           "video": ""})
+    settings = VideoSettings.model_validate({"reaction_offset_ms": 200, "mpv_args": "--mute=yes",
+                                             "video": "", "mpv": ""})
     assert settings.mpv_args == ["--mute=yes"] and settings.video is None
+    assert settings.mpv == "mpv"
     with pytest.raises(ValueError, match="reaction_offset_ms"):
-        VideoSettings.from_section({"reaction_offset_ms": 20_000})
+        VideoSettings.model_validate({"reaction_offset_ms": 20_000})
     with pytest.raises(ValueError, match="mpv_sockt"):
-        VideoSettings.from_section({"mpv_sockt": "/tmp/x"})
+        VideoSettings.model_validate({"mpv_sockt": "/tmp/x"})
 
 
 async def test_pane_commands_are_checked() -> None:
