@@ -1,8 +1,7 @@
 """The annotator TUI: write functional units, merge them live, search in a side pane.
 
 One screen: the unit list of the open file (left), the unit editor (centre, with
-the video pane under it once issue 5 mounts one), and the universal FOON and
-search panes (right). Below 120 columns the right column is hidden until asked
+the video pane under it), and the universal FOON and search panes (right). Below 120 columns the right column is hidden until asked
 for, and then takes the place of the unit list.
 
 Loading, saving (with its merge) and searching run in worker threads; the
@@ -11,16 +10,14 @@ file is journalled (:mod:`foon_tui.journal`) until it is saved.
 
 Build the app with :func:`make_app`; ``foon tui`` and the tests both do.
 
-Video pane (issue 5) extension points:
-
-* ``#video-pane``: a hidden container under the editor; :meth:`FoonApp.mount_video_pane`
-  mounts a widget there and shows it, ``toggle_pane('video')`` shows or hides it.
-* :meth:`UnitEditor.set_time` / :meth:`UnitEditor.times`: the motion's start/end.
-* :attr:`FoonApp.current_document`, :attr:`FoonApp.selected_unit`,
-  :meth:`FoonApp.time_format` (the file's time syntax for marks),
-  ``workspace.config.video`` (``reaction_offset_ms`` and any keys it adds),
-  ``workspace.video_dirs()`` / ``log_dirs()``.
-* :func:`foon_tui.keymap.register` adds the pane's keys to the help screen and palette.
+The video pane (:class:`~foon_tui.widgets.video.pane.VideoPane`, in ``#video-pane``
+under the editor) drives mpv and follows the timestamp log. Its keys (the
+``Video`` group of :mod:`foon_tui.keymap`) are app bindings with priority, run by
+:class:`~foon_tui.widgets.video.actions.VideoActions`, so marks work inside an
+editor field; a mark goes into the edited unit through
+:class:`~foon_tui.widgets.video.target.EditorTarget` (``UnitEditor.set_time``).
+Opening a file looks up its video from its ``# Source:`` header (``[video]`` of
+foon.toml otherwise).
 """
 
 from __future__ import annotations
@@ -43,7 +40,7 @@ from textual.widgets import Static
 from .document import ConflictError, Document, ReadOnlyError, conflict_copy_path
 from .editing import FULL_CHECK_LIMIT
 from .journal import Journal, draft_from_json, draft_to_json
-from .keymap import APP, GROUPS, bindings, check_keymap, effective_keys
+from .keymap import APP, GROUPS, VIDEO, bindings, check_keymap, effective_keys
 from .messages import DraftChanged, EditUnit, SearchRequested, ShowProvenance, UnitHighlighted
 from .screens.dialogs import conflict_dialog, quit_dialog, restore_dialog
 from .screens.files import NEW, FilePickerScreen, NewFileScreen
@@ -56,12 +53,15 @@ from .widgets.footer import QuietFooter
 from .widgets.search.pane import SearchPane
 from .widgets.subgraph.unit_list import SubgraphPane, UnitList
 from .widgets.universal.pane import UniversalPane
+from .widgets.video.actions import VideoActions
+from .widgets.video.pane import VideoPane
+from .widgets.video.target import EditorTarget
 from .workspace import Workspace
 
 NARROW = 120  # below this many columns the side column is hidden by default
 DOC_ACTIONS = {"save", "undo", "redo", "new_unit", "from_previous", "apply_unit", "delete_unit", "move_unit",
                "open_file", "new_file", "run_search", "focus_pane", "toggle_pane",
-               "resize_pane"}
+               "resize_pane", "video"}
 
 
 def conflict_stamp() -> str:
@@ -94,17 +94,20 @@ class FileCommands(Provider):
                                help="Switch the editor to this subgraph file")
 
 
-class FoonApp(App):
+class FoonApp(VideoActions, App):
     CSS_PATH = "app.tcss"
     TITLE = "foon"
-    BINDINGS = bindings(APP)
+    BINDINGS = bindings(APP) + bindings(VIDEO)
     COMMANDS = App.COMMANDS | {FileCommands}
 
     def __init__(self, workspace: Workspace, *, journal: bool = True,
                  cursor_blink: bool = True, watch_interval: float | None = 2.0,
-                 restore: bool = True) -> None:
+                 restore: bool = True, video: bool = True,
+                 video_headless: bool = False) -> None:
         super().__init__()
         self.workspace = workspace
+        self.video_enabled = video
+        self.video_headless = video_headless  # mpv without a window or sound (tests)
         self.session = Session(workspace)
         self.journal = Journal(workspace.journal_dir) if journal else None
         self.doc: Document | None = None
@@ -132,8 +135,13 @@ class FoonApp(App):
             yield SubgraphPane(id="units-pane")
             with Vertical(id="center"):
                 yield UnitEditor(id="editor")
-                # Issue 5 mounts its video and timestamp-log pane here (mount_video_pane).
-                yield Vertical(id="video-pane")
+                with Vertical(id="video-pane"):
+                    if self.video_enabled:
+                        ws = self.workspace
+                        yield VideoPane(ws.config.video, root=ws.root,
+                                        video_dirs=ws.video_dirs(), log_dirs=ws.log_dirs(),
+                                        target=EditorTarget(self),
+                                        headless=self.video_headless)
             with Vertical(id="side"):
                 yield UniversalPane(id="universal")
                 yield SearchPane(id="search")
@@ -164,6 +172,8 @@ class FoonApp(App):
         for w in warnings:
             self.notify(w, severity="warning", timeout=10)
         self._apply_layout(self.size.width, initial=True)
+        self.query_one("#video-pane").display = self.video_enabled
+        self._fit_video(self.size.height)
         self.units_pane.show(None, [], [], loading=True)
         self.update_title()
         if self.watch_interval:
@@ -177,6 +187,12 @@ class FoonApp(App):
 
     def on_resize(self, event) -> None:
         self._apply_layout(event.size.width)
+        self._fit_video(event.size.height)
+
+    def _fit_video(self, height: int) -> None:
+        pane = self.video_pane()
+        if pane is not None:
+            pane.fit(height)
 
     def _apply_layout(self, width: int, initial: bool = False) -> None:
         narrow = width < NARROW
@@ -294,6 +310,9 @@ class FoonApp(App):
             self.editor.load_unit(saved[1])
         self.refresh_units()
         self._remember_file(doc)
+        pane = self.video_pane()
+        if pane is not None:  # the file's video, from its '# Source:' header
+            pane.show_for(doc.path, doc.subgraph.header("Source"))
         if doc.read_only:
             self.notify(f"{doc.display} opened read-only: {doc.read_only_reason}",
                         severity="warning", timeout=8)
@@ -848,7 +867,7 @@ class FoonApp(App):
         target.styles.width = max(20, min(width, self.size.width - 30))
 
     def mount_video_pane(self, widget: Widget) -> None:
-        """Issue 5: put the video/timestamp-log pane under the editor and show it."""
+        """Put another widget into the video pane's place under the editor and show it."""
         pane = self.query_one("#video-pane")
         pane.mount(widget)
         pane.display = True
@@ -867,7 +886,7 @@ class FoonApp(App):
     def get_system_commands(self, screen: Screen) -> Iterable[SystemCommand]:
         yield from super().get_system_commands(screen)
         keymap = getattr(self, "keymap_in_use", {})
-        targets = {"App": self, "Editor": self.editor}
+        targets = {"App": self, "Editor": self.editor, "Video": self}
         lists = self.query(UnitList)
         if lists:
             targets["Units"] = lists.first()
@@ -934,10 +953,16 @@ class FoonApp(App):
 
 def make_app(workspace: Workspace | str | Path | None = None, *, journal: bool = True,
              cursor_blink: bool = True, watch_interval: float | None = 2.0,
-             restore: bool = True) -> FoonApp:
-    """The app on ``workspace`` (a Workspace, a folder, or None for discovery)."""
+             restore: bool = True, video: bool = True,
+             video_headless: bool = False) -> FoonApp:
+    """The app on ``workspace`` (a Workspace, a folder, or None for discovery).
+
+    ``video=False`` leaves out the video pane; ``video_headless`` runs mpv without a
+    window or sound (tests).
+    """
     from .workspace import discover
 
     ws = workspace if isinstance(workspace, Workspace) else discover(workspace)
     return FoonApp(ws, journal=journal, cursor_blink=cursor_blink,
-                   watch_interval=watch_interval, restore=restore)
+                   watch_interval=watch_interval, restore=restore, video=video,
+                   video_headless=video_headless)

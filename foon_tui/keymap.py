@@ -117,10 +117,64 @@ COMPLETION: list[KeySpec] = [
             "Close the suggestions", show=False, palette=False),
 ]
 
+# The video pane's keys, bound on the app so they work whatever is focused.
+# All are alt + letter chords with priority: they must work while the cursor is
+# in an editor field. Terminals send alt+letter as ESC + letter, which survives
+# tmux and ssh. Not used: alt with digits or punctuation (Textual reads ESC 0 as
+# 'º', ESC - as '–'), alt+b and alt+f (read as ctrl+left/right, iTerm's word
+# motions), and ctrl+i/m/h/j (tab, enter, backspace, newline). The arrows are
+# extra keys for the long seeks. Marks sit side by side: alt+w start, alt+e end.
+# Each action is video('<command>'[, argument]), run by VideoActions.
+
+
+def _video(ident: str, keys: str, command: str, description: str, help: str, *,
+           show: bool = False) -> KeySpec:
+    name, _, argument = command.partition(" ")
+    action = f"video('{name}', {argument})" if argument else f"video('{name}')"
+    return KeySpec(ident, keys, action, description, help, show=show, priority=True)
+
+
+VIDEO: list[KeySpec] = [
+    _video("video-mark-start", "alt+w", "mark_start", "Mark start",
+           "Set the unit's motion start to the playhead (minus the reaction offset)", show=True),
+    _video("video-mark-end", "alt+e", "mark_end", "Mark end",
+           "Set the unit's motion end to the playhead (minus the reaction offset)", show=True),
+    _video("video-play-pause", "alt+k", "toggle_pause", "Play/pause", "Play or pause the video",
+           show=True),
+    _video("video-back", "alt+j", "seek -1", "-1 s", "Seek back 1 second"),
+    _video("video-forward", "alt+l", "seek 1", "+1 s", "Seek forward 1 second"),
+    _video("video-back-long", "alt+shift+j,alt+left", "seek -5", "-5 s", "Seek back 5 seconds"),
+    _video("video-forward-long", "alt+shift+l,alt+right", "seek 5", "+5 s",
+           "Seek forward 5 seconds"),
+    _video("video-frame-back", "alt+y", "frame_back", "Frame back",
+           "Step one frame back (pauses)"),
+    _video("video-frame-forward", "alt+u", "frame_forward", "Frame fwd",
+           "Step one frame forward (pauses)"),
+    _video("video-slower", "alt+z", "slower", "Slower", "Play slower (0.1x to 4x in steps)"),
+    _video("video-faster", "alt+c", "faster", "Faster", "Play faster (0.1x to 4x in steps)"),
+    _video("video-normal-speed", "alt+shift+c", "normal_speed", "1x", "Play at normal speed"),
+    _video("video-goto-start", "alt+g", "goto_start", "Go to start",
+           "Jump to the selected unit's start time"),
+    _video("video-play-unit", "alt+a", "play_unit", "Play unit",
+           "Play only the selected unit's span, looping; again to stop"),
+    _video("video-note", "alt+n", "note", "Note",
+           "Add the playhead to the marks log beside the video"),
+    _video("video-focus-log", "alt+t", "focus_log", "Log",
+           "Go to the timestamp log (Enter seeks to a cue)"),
+    _video("video-toggle-pane", "alt+v", "toggle_pane", "Video pane",
+           "Show or hide the video and timestamp-log pane"),
+    _video("video-open", "alt+shift+v", "choose_video", "Choose video",
+           "Choose the video for this file (overrides its # Source: header)"),
+    _video("video-open-log", "alt+shift+t", "choose_log", "Choose log",
+           "Choose the timestamp log (SRT, WebVTT or time<TAB>text) to follow"),
+]
+
+
 GROUPS: dict[str, list[KeySpec]] = {
     "App": APP,
     "Editor": EDITOR,
     "Units": UNITS,
+    "Video": VIDEO,
     "Suggestions": COMPLETION,
 }
 

@@ -2,7 +2,9 @@
 
 Adds a unit through the keyboard, saves it and checks the file; then edits,
 kills the app with SIGKILL and checks that the next start offers the journal
-back. Needs tmux (CI installs it); skipped without it, failed under CI=true.
+back; then marks a unit's motion against a real mpv and checks the saved file.
+Needs tmux (and mpv, ffmpeg for the last; CI installs them); skipped without
+them, failed under CI=true.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import subprocess
 import sys
 import time
 import uuid
+from pathlib import Path
 
 import pytest
 from conftest import require_binary
@@ -180,3 +183,67 @@ def test_kill_9_and_restore_from_the_journal(session):
     text = wait_file(t.root / "subgraphs/green_tea.txt", "M12\tboil")
     assert "fill" not in text and text == before.split("//\n", 2)[0] + "//\n" + \
         before.split("//\n", 2)[2]
+
+
+def children_named(parent: int, name: str) -> list[int]:
+    """Pids of ``parent``'s child processes called ``name`` (from /proc: no procps needed)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            text = stat.read_text()
+        except OSError:
+            continue
+        comm = text[text.index("(") + 1:text.rindex(")")]
+        ppid = int(text[text.rindex(")") + 2:].split()[1])
+        if ppid == parent and comm == name:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
+    """The video keys in a real terminal: seek, mark start and end, save the file."""
+    t = session
+    ffmpeg = require_binary("ffmpeg")
+    require_binary("mpv")
+    subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-f", "lavfi", "-i",
+                    "testsrc=duration=10:size=160x120:rate=25", "-pix_fmt", "yuv420p",
+                    str(t.root / "videos" / "green_tea.mp4")], check=True, timeout=60)
+    config = t.root / "foon.toml"
+    # No display in CI: mpv without a window or sound, set the way a user would.
+    config.write_text(config.read_text().replace(
+        "mpv_args = []", 'mpv_args = ["--vo=null", "--ao=null"]'))
+    t.start()
+    t.wait_for("Unit 1 of 4")
+    t.wait_for("/ 0:10.00")  # green_tea.txt's '# Source:' video, loaded in mpv
+    t.wait_for("green_tea.mp4")
+    mpv = children_named(t.pid(), "mpv")
+    assert len(mpv) == 1, mpv
+    t.keys("M-L", "M-j", "M-j")  # +5 s, -1 s, -1 s (alt+shift+l, alt+j)
+    t.wait_for("0:03.00 / 0:10.00")
+    t.keys("M-w")  # mark the start, with the cursor in an editor field
+    t.wait_for("Marked start 0:03")
+    t.keys("M-l", "M-l", "M-l")
+    t.wait_for("0:06.00 / 0:10.00")
+    t.keys("M-e")
+    t.wait_for("Marked end 0:06")
+    t.keys("C-s")
+    text = wait_file(t.root / "subgraphs/green_tea.txt", "M11\tfill\t0:03\t0:06\n")
+    assert "M12\tboil\t0:10\t1:30\n" in text  # the other units are untouched
+    marks = (t.root / "videos" / "green_tea.marks.tsv").read_text()
+    assert marks == ("0:03.00\tgreen_tea.txt unit 1 (fill) start 0:03\n"
+                     "0:06.00\tgreen_tea.txt unit 1 (fill) end 0:06\n")
+    t.keys("C-q")
+    end = time.monotonic() + 10
+    while t.alive() and time.monotonic() < end:
+        time.sleep(0.2)
+    assert not t.alive()
+    for pid in mpv:  # mpv went with the app
+        end = time.monotonic() + 10
+        while time.monotonic() < end:
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                break
+            time.sleep(0.1)
+        else:
+            raise AssertionError(f"mpv {pid} outlived the app")

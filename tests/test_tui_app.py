@@ -445,12 +445,12 @@ async def test_help_palette_and_every_action_has_a_command(tmp_path):
 async def test_keymap_remapped_in_foon_toml(tmp_path):
     root = demo_copy(tmp_path)
     cfg = root / "foon.toml"
-    cfg.write_text(cfg.read_text().replace('# save = "ctrl+s"', 'save = "f10"\nadd-state = "alt+a"'))
+    cfg.write_text(cfg.read_text().replace('# save = "ctrl+s"', 'save = "f10"\nadd-state = "alt+q"'))
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
         app.screen.set_focus(app.editor._field(("in", 0, None, "label")))
-        await pilot.press("alt+a")  # an editor key, remapped too
+        await pilot.press("alt+q")  # an editor key, remapped too (alt+a plays the unit)
         await settle(pilot)
         assert len(app.editor.draft.inputs[0].states) == 2
         await type_in(pilot, ("motion", "end"), "0:08")
@@ -469,7 +469,7 @@ async def test_keymap_remapped_in_foon_toml(tmp_path):
 
 async def test_set_time_for_the_video_pane_and_the_video_hook(tmp_path):
     root = demo_copy(tmp_path)
-    app = build(root)
+    app = build(root, video=False)  # the bare hook; test_tui_video.py has the real pane
     async with app.run_test(size=(80, 24)) as pilot:
         await settle(pilot)
         app.editor.set_time("end", "0:1x")

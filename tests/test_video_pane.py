@@ -163,7 +163,10 @@ async def loaded(pilot, pane: VideoPane) -> None:
 
 
 def status(app: App) -> str:
-    return str(app.query_one("#video-status", Static).render())
+    """The pane's clock line and, under it, its message (if any)."""
+    message = app.query_one("#video-message", Static)
+    shown = str(app.query_one("#video-status", Static).render())
+    return shown + ("\n" + str(message.render()) if message.display else "")
 
 
 def notes(app: App) -> list[str]:
@@ -200,7 +203,7 @@ async def test_clock_transport_and_speed(workspace: Path) -> None:
         await press(pilot, pane, "alt+k")
         assert await client.get_property("pause") is False
         await until(pilot, lambda: pane.state.paused is False, "playing")
-        assert status(app).startswith("▶")
+        assert status(app).startswith("playing 0:0")
         await press(pilot, pane, "alt+k")
         assert await client.get_property("pause") is True
 
@@ -373,7 +376,10 @@ async def test_mpv_stops_with_the_app(workspace: Path) -> None:
 
 
 async def test_without_mpv_the_pane_says_how_to_install_it(tmp_path: Path) -> None:
-    app = Host(VideoSettings(mpv="definitely-not-an-mpv-binary"), tmp_path)
+    (tmp_path / "videos").mkdir()
+    (tmp_path / "videos" / "clip.mp4").write_bytes(b"")  # never played: no mpv
+    app = Host(VideoSettings(mpv="definitely-not-an-mpv-binary"), tmp_path,
+               sources=("videos/clip.mp4",))
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await until(pilot, lambda: pane.state.status == "not-installed", "the verdict")

@@ -172,6 +172,7 @@ Labels, states and motions complete from the universal FOON (Down opens the list
 Tab or Enter takes a suggestion). Relations are `[object]` or `{a,b}`.
 Diagnostics below the form are those `foon validate` gives this unit in the file.
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
+With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
 """
 
     def __init__(self, *, id: str | None = None) -> None:

@@ -129,7 +129,8 @@ reaction offset from `foon.toml`), in the file's own time syntax.
 
     DEFAULT_CSS = """
     VideoPane { height: auto; }
-    VideoPane > #video-status { height: auto; max-height: 4; padding: 0 1; }
+    VideoPane > #video-status { height: 1; padding: 0 1; }
+    VideoPane > #video-message { height: auto; max-height: 4; padding: 0 1; }
     VideoPane > #video-timeline { margin: 0 1; }
     VideoPane > #video-log-title { height: 1; padding: 0 1; background: $boost; }
     VideoPane > TimelogView { height: 8; }
@@ -175,6 +176,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
 
     def compose(self) -> ComposeResult:
         yield Static("", id="video-status")
+        yield Static("", id="video-message")
         yield Timeline(id="video-timeline")
         yield Static("", id="video-log-title")
         yield TimelogView(id="timelog", poll_interval=self.poll_interval)
@@ -192,7 +194,8 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self.set_class(self.timelog is None, "-no-log")
         if self.timelog is not None:  # chosen before the pane was mounted
             self.timelog_view.load(self.timelog)
-        self.state = self.controller.probe()
+        if self.video is not None:
+            self.state = self.controller.probe()
         self._render_status()
         self._render_log_title()
         if self.autostart or (self.video is not None and self.state.status != "not-installed"):
@@ -243,6 +246,9 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self.video = video
         if not self.is_mounted:
             return  # on_mount opens it
+        if video is not None:
+            # Only now, with something to play, is a missing mpv worth a message.
+            self.state = self.controller.probe()
         self._render_status()
         if video is not None and self.state.status != "not-installed":
             self._spawn(self.controller.open(video), f"opening {video.name}")
@@ -304,29 +310,30 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     def _render_status(self) -> None:
         state = self.state
         line = Text(no_wrap=True, overflow="ellipsis")
-        icon = "⏸ " if state.paused or state.paused is None else "▶ "
-        line.append(icon, style="bold")
+        # Words, not ⏸/▶: emoji-capable symbols are two cells wide in some terminals.
+        if state.paused is False:
+            line.append("playing ", style="bold green")
+        else:
+            line.append("paused  ", style="dim")
         line.append(clock(state.time_pos), style="bold")
         line.append(" / ")
         line.append(clock(state.duration))
         line.append(f"  {state.speed:g}×", style="bold" if state.speed != 1 else "dim")
         if state.loop is not None:
             line.append(f"  ⟲ {clock(state.loop[0])}–{clock(state.loop[1])}", style="green")
-        offset = self.settings.reaction_offset_ms
-        if offset:
-            line.append(f"  offset {offset} ms", style="dim")
         mark, style = _STATUS_STYLE.get(state.status, ("?", "dim"))
         line.append(f"  {mark} ", style=style)
         line.append(self._video_name(), style="bold" if state.loaded else "dim")
-        text = Text()
-        text.append_text(line)
-        message = state.message
-        if state.status in ("not-installed", "error", "exited", "reconnecting", "starting"):
-            text.append("\n" + message, style=style)
-        elif self.video is None and not state.loaded:
-            text.append("\nNo video for this file: name it in '# Source:', in foon.toml "
-                        "[video] video, or choose one with alt+shift+v", style="dim")
-        self.query_one("#video-status", Static).update(text)
+        if self.video is None and not state.loaded:
+            line.append(" (alt+shift+v chooses one)", style="dim")
+        offset = self.settings.reaction_offset_ms
+        if offset:
+            line.append(f"  offset {offset} ms", style="dim")
+        self.query_one("#video-status", Static).update(line)
+        message = self.query_one("#video-message", Static)
+        problem = state.status in ("not-installed", "error", "exited", "reconnecting", "starting")
+        message.display = problem
+        message.update(Text(state.message, style=style) if problem else "")
 
     def _video_name(self) -> str:
         if self.state.loaded:

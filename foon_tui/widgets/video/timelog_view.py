@@ -257,6 +257,12 @@ A plain `time<TAB>text` log is followed while another program writes it.
         elif row >= top + height:
             self.scroll_to(y=row - height + 1, animate=False)
 
+    def on_focus(self) -> None:
+        self.refresh()
+
+    def on_blur(self) -> None:
+        self.refresh()
+
     def action_cursor(self, delta: int) -> None:
         self._set_cursor(self.cursor + delta)
 
@@ -296,7 +302,8 @@ A plain `time<TAB>text` log is followed while another program writes it.
         style = base
         if row == self.current:
             style += self.get_component_rich_style("timelog--current")
-        if row == self.cursor and (self.has_focus or row != self.current):
+        # The cursor shows when it is in use: focused, or moved away from the playhead.
+        if row == self.cursor and (self.has_focus or not self._followed):
             style += self.get_component_rich_style("timelog--cursor", partial=True)
         time_style = style + self.get_component_rich_style("timelog--time", partial=True)
         if row == self.current:
