@@ -42,10 +42,12 @@ def run(args: argparse.Namespace) -> int:
     if args.keys:
         from ..keymap import GROUPS
 
+        id_w = max(len(s.id) for specs in GROUPS.values() for s in specs)
+        key_w = max(len(s.keys) for specs in GROUPS.values() for s in specs)
         for group, specs in GROUPS.items():
             print(f"[{group}]")
             for s in specs:
-                print(f"  {s.id:<20} {s.keys:<14} {s.help}")
+                print(f"  {s.id:<{id_w}}  {s.keys:<{key_w}}  {s.help}")
         return 0
     from ..workspace import ConfigError, WorkspaceError, discover
 
