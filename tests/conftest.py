@@ -56,3 +56,17 @@ def require_binary(name: str) -> str:
             pytest.fail(reason)
         pytest.skip(reason)
     return found
+
+
+def make_clip(path: Path, *, audio: bool = False, seconds: int = 10) -> Path:
+    """A 25 fps test clip made with ffmpeg (no video is committed); skips without ffmpeg."""
+    import subprocess
+
+    ffmpeg = require_binary("ffmpeg")
+    args = [ffmpeg, "-loglevel", "error", "-y",
+            "-f", "lavfi", "-i", f"testsrc=duration={seconds}:size=160x120:rate=25"]
+    if audio:
+        args += ["-f", "lavfi", "-i", f"sine=duration={seconds}", "-shortest"]
+    args += ["-pix_fmt", "yuv420p", os.fspath(path)]
+    subprocess.run(args, check=True, timeout=60)
+    return path

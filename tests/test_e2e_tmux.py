@@ -20,7 +20,7 @@ import uuid
 from pathlib import Path
 
 import pytest
-from conftest import require_binary
+from conftest import make_clip, require_binary
 from snapshot_app import demo_copy
 
 pytestmark = [pytest.mark.tmux, pytest.mark.slow]
@@ -203,11 +203,8 @@ def children_named(parent: int, name: str) -> list[int]:
 def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
     """The video keys in a real terminal: seek, mark start and end, save the file."""
     t = session
-    ffmpeg = require_binary("ffmpeg")
     require_binary("mpv")
-    subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-f", "lavfi", "-i",
-                    "testsrc=duration=10:size=160x120:rate=25", "-pix_fmt", "yuv420p",
-                    str(t.root / "videos" / "green_tea.mp4")], check=True, timeout=60)
+    make_clip(t.root / "videos" / "green_tea.mp4")
     config = t.root / "foon.toml"
     # No display in CI: mpv without a window or sound, set the way a user would.
     config.write_text(config.read_text().replace(

@@ -11,14 +11,13 @@ import contextlib
 import os
 import signal
 import stat
-import subprocess
 import sys
 from collections.abc import AsyncIterator, Callable
 from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import require_binary
+from conftest import make_clip, require_binary
 
 from foon_tui.player.ipc import MpvClient, MpvCommandError, MpvConnectionError, MpvError
 from foon_tui.player.process import (
@@ -115,31 +114,7 @@ async def test_refuses_to_steal_a_live_socket(tmp_path: Path) -> None:
 
 @pytest.fixture(scope="module")
 def clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    ffmpeg = require_binary("ffmpeg")
-    path = tmp_path_factory.mktemp("video") / "clip.mp4"
-    subprocess.run(
-        [
-            ffmpeg,
-            "-loglevel",
-            "error",
-            "-y",
-            "-f",
-            "lavfi",
-            "-i",
-            "testsrc=duration=10:size=160x120:rate=25",
-            "-f",
-            "lavfi",
-            "-i",
-            "sine=duration=10",
-            "-shortest",
-            "-pix_fmt",
-            "yuv420p",
-            os.fspath(path),
-        ],
-        check=True,
-        timeout=60,
-    )
-    return path
+    return make_clip(tmp_path_factory.mktemp("video") / "clip.mp4", audio=True)
 
 
 @pytest.fixture

@@ -11,12 +11,11 @@ from __future__ import annotations
 import asyncio
 import os
 import signal
-import subprocess
 import time
 from pathlib import Path
 
 import pytest
-from conftest import require_binary
+from conftest import make_clip, require_binary
 from snapshot_app import build, demo_copy, settle
 
 from foon_tui.parse import read_file
@@ -32,14 +31,7 @@ FRAME = 1 / 25
 
 @pytest.fixture(scope="module")
 def clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    ffmpeg = require_binary("ffmpeg")
-    path = tmp_path_factory.mktemp("clip") / "clip.mp4"
-    subprocess.run(
-        [ffmpeg, "-loglevel", "error", "-y", "-f", "lavfi", "-i",
-         "testsrc=duration=10:size=160x120:rate=25", "-pix_fmt", "yuv420p", os.fspath(path)],
-        check=True, timeout=60,
-    )
-    return path
+    return make_clip(tmp_path_factory.mktemp("clip") / "clip.mp4")
 
 
 @pytest.fixture

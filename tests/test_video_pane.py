@@ -18,7 +18,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from conftest import require_binary
+from conftest import make_clip, require_binary
 from textual.app import App, ComposeResult
 from textual.widgets import Input, Static
 
@@ -98,15 +98,7 @@ class Host(VideoActions, App):
 
 @pytest.fixture(scope="module")
 def clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    ffmpeg = require_binary("ffmpeg")
-    folder = tmp_path_factory.mktemp("video")
-    path = folder / "clip.mp4"
-    subprocess.run(
-        [ffmpeg, "-loglevel", "error", "-y", "-f", "lavfi", "-i",
-         "testsrc=duration=10:size=160x120:rate=25", "-pix_fmt", "yuv420p", os.fspath(path)],
-        check=True, timeout=60,
-    )
-    return path
+    return make_clip(tmp_path_factory.mktemp("video") / "clip.mp4")
 
 
 @pytest.fixture
