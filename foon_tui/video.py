@@ -153,8 +153,9 @@ def find_timelog(
     return marks_path_for(video)
 
 
-def list_videos(folders: Iterable[Path]) -> list[Path]:
-    """Video files in ``folders`` (not recursive), for choosing one in the app."""
+def list_media(folders: Iterable[Path], suffixes: Iterable[str]) -> list[Path]:
+    """Files with one of ``suffixes`` in ``folders`` (not recursive), to choose one in the app."""
+    wanted = frozenset(suffixes)
     found: dict[Path, None] = {}
     for folder in folders:
         try:
@@ -162,9 +163,13 @@ def list_videos(folders: Iterable[Path]) -> list[Path]:
         except OSError:
             continue
         for entry in entries:
-            if entry.suffix.lower() in VIDEO_SUFFIXES and entry.is_file():
+            if entry.suffix.lower() in wanted and entry.is_file():
                 found.setdefault(entry.resolve(), None)
     return list(found)
+
+
+def list_videos(folders: Iterable[Path]) -> list[Path]:
+    return list_media(folders, VIDEO_SUFFIXES)
 
 
 # ---------------------------------------------------------------------- the player

@@ -38,6 +38,7 @@ from ...video import (
     VideoSettings,
     find_timelog,
     find_video,
+    list_media,
     list_videos,
 )
 from .picker import MediaPicker
@@ -279,17 +280,9 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         folders = [*self.log_dirs]
         if self.video is not None:
             folders.append(self.video.parent)
-        files: dict[Path, None] = {}
-        for folder in folders:
-            try:
-                entries = sorted(folder.iterdir())
-            except OSError:
-                continue
-            for entry in entries:
-                if entry.suffix.lower() in LOG_SUFFIXES_IN_LOG_DIRS and entry.is_file():
-                    files.setdefault(entry.resolve(), None)
+        files = list_media(folders, LOG_SUFFIXES_IN_LOG_DIRS)
         self.app.push_screen(
-            MediaPicker("Choose the timestamp log", list(files), root=self.root,
+            MediaPicker("Choose the timestamp log", files, root=self.root,
                         current=self.timelog),
             self.choose_log,
         )
