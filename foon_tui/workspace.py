@@ -407,7 +407,9 @@ def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = Fals
             created.append(d)
     from .atomic import write_atomic
 
-    write_atomic(config, CONFIG_TEMPLATE.encode())
+    # The demo's own foon.toml names its base universal FOON; a plain workspace starts blank.
+    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else CONFIG_TEMPLATE.encode()
+    write_atomic(config, template)
     created.append(config)
     ignore = root / ".gitignore"
     if not ignore.exists():

@@ -115,7 +115,9 @@ def test_foon_init_creates_a_documented_workspace(tmp_path, capsys):
     assert "already a workspace" in capsys.readouterr().err
     assert main(["init", str(target), "--force", "--demo"]) == 0
     assert (target / "subgraphs" / "green_tea.txt").is_file()
-    assert open_workspace(target).config == Config()
+    # the demo's config comes along, so its base universal FOON is used
+    assert open_workspace(target).config.workspace.universal == ["universal/pantry.txt"]
+    assert (target / "universal" / "pantry.txt").is_file()
 
 
 def test_foon_tui_reports_a_bad_config_without_a_traceback(tmp_path, capsys):
