@@ -23,7 +23,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from .bundled import data_dir  # re-exported: tests and commands use it
+from .bundled import data_dir, default_table  # data_dir is re-exported for tests and commands
 from .marking import MAX_OFFSET_MS
 
 CONFIG_NAME = "foon.toml"
@@ -44,10 +44,10 @@ subgraphs = ["subgraphs"]
 # these merged with every subgraph above. Empty: the subgraphs alone.
 universal = []
 # Kitchens (JSON object lists, as kitchen.json) offered by the search pane.
-# When none exists, the bundled data/kitchen.json is used.
+# When none exists, the bundled data/default-kitchen.json is used.
 kitchens = ["kitchen.json", "kitchens"]
 # Utensils (one label per line) and motion success rates (label<TAB>rate).
-# When missing, the bundled data/utensils.txt and data/motion.txt are used.
+# When missing, the bundled data/default-utensils.txt and data/default-motions.txt are used.
 utensils = "utensils.txt"
 motions = "motion.txt"
 # Videos and timestamp logs (SRT, WebVTT or time<TAB>text) for the video pane.
@@ -284,23 +284,23 @@ class Workspace:
                 found.extend(sorted(p.glob("*.json")))
             elif p.is_file():
                 found.append(p)
-        default = data_dir() / "kitchen.json"
+        default = default_table("kitchen")
         if not found and default.is_file():
             found.append(default)
         return found
 
-    def _table(self, name: str, default_name: str) -> Path | None:
+    def _table(self, name: str, kind: str) -> Path | None:
         p = self.path(name)
         if p.is_file():
             return p
-        d = data_dir() / default_name
+        d = default_table(kind)
         return d if d.is_file() else None
 
     def utensils_file(self) -> Path | None:
-        return self._table(self.config.workspace.utensils, "utensils.txt")
+        return self._table(self.config.workspace.utensils, "utensils")
 
     def motions_file(self) -> Path | None:
-        return self._table(self.config.workspace.motions, "motion.txt")
+        return self._table(self.config.workspace.motions, "motions")
 
     def video_dirs(self) -> list[Path]:
         return [self.path(p) for p in self.config.workspace.videos]

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
+from foon_tui.bundled import default_table
 from foon_tui.cli import main
 from foon_tui.parse import parse_text
-from foon_tui.search.inputs import DATA_DIR
 
 FOON = """\
 # Source:\thand-written
@@ -230,10 +230,10 @@ def test_defaults_fall_back_to_the_bundled_data(tmp_path, capsys):
     (tmp_path / "universal.txt").write_text(FOON)
     code, _, err = run(capsys, "--foon", str(tmp_path), "--goal", "stove", "--state", "on",
                        "--format", "json")
-    # data/kitchen.json has the stove off: one turn on.
+    # data/default-kitchen.json has the stove off: one turn on.
     assert code == 0
-    assert f"kitchen: {DATA_DIR / 'kitchen.json'} (bundled default)" in err
-    assert f"motions: {DATA_DIR / 'motion.txt'} (bundled default)" in err
+    assert f"kitchen: {default_table('kitchen')} (bundled default)" in err
+    assert f"motions: {default_table('motions')} (bundled default)" in err
 
 
 def test_given_tables_win_over_defaults(foon_dir, capsys):
@@ -248,9 +248,9 @@ def test_given_tables_win_over_defaults(foon_dir, capsys):
 def test_bundled_defaults_are_valid_tables():
     from foon_tui.tables import load_motion_rates, load_object_list, load_utensils
 
-    assert len(load_object_list(DATA_DIR / "kitchen.json")) >= 20
-    assert "bowl" in load_utensils(DATA_DIR / "utensils.txt")
-    assert load_motion_rates(DATA_DIR / "motion.txt").get("pour") is not None
+    assert len(load_object_list(default_table("kitchen"))) >= 20
+    assert "bowl" in load_utensils(default_table("utensils"))
+    assert load_motion_rates(default_table("motions")).get("pour") is not None
 
 
 def test_whole_process(foon_dir):

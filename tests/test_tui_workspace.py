@@ -7,6 +7,7 @@ import tomllib
 import pytest
 from snapshot_app import demo_copy
 
+from foon_tui.bundled import default_table
 from foon_tui.cli import main
 from foon_tui.keymap import GROUPS, check_keymap
 from foon_tui.workspace import (
@@ -75,8 +76,7 @@ def test_workspace_files_and_bundled_fallbacks(tmp_path):
     assert [ws.rel(p) for p in ws.kitchen_files()] == [
         "kitchen.json", "kitchens/breakfast-only.json"]
     (root / "motion.txt").unlink()
-    assert ws.motions_file() == (data_dir() / "motion.txt" if (data_dir() / "motion.txt")
-                                 .is_file() else None)
+    assert ws.motions_file() == default_table("motions")
     # a file given on the command line opens in the workspace around it
     inner = open_workspace(root / "subgraphs" / "tomato_salad.txt")
     assert inner.root == root.resolve()

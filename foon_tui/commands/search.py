@@ -25,7 +25,7 @@ algorithms:
 Objects match by label, plain states, ingredients and container (see 'identity' in the
 README). With --goal alone the label must name one object; otherwise the error lists the
 candidates with the flags that pick each. --kitchen, --utensils and --motions default to
-kitchen.json, utensils.txt and motion.txt beside the FOON, then to the bundled data/ demo.
+kitchen.json, utensils.txt and motion.txt beside the FOON, then to the bundled data/default-* tables.
 
 exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 """

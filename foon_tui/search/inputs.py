@@ -3,7 +3,7 @@
 A table left out on the command line is looked for beside the FOON: in the folder of
 each FOON file (or in each FOON folder) given, in order, as ``kitchen.json``,
 ``utensils.txt`` and ``motion.txt`` (or ``motions.txt``). When none is there, the
-bundled demo defaults in the repository's ``data/`` folder are used.
+bundled demo defaults (``foon_tui.bundled.default_table``) are used.
 """
 
 from __future__ import annotations
@@ -12,10 +12,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..bundled import data_dir
+from ..bundled import default_table
 from ..model import KitchenItem, MotionRates
 
-DATA_DIR = data_dir()
 NAMES = {
     "kitchen": ("kitchen.json",),
     "utensils": ("utensils.txt",),
@@ -70,7 +69,7 @@ def resolve_tables(foon_paths: Sequence[str | Path], kitchen: str | None = None,
         if beside is not None:
             found[name], origin[name] = beside, "beside the FOON"
             continue
-        default = DATA_DIR / names[0]
+        default = default_table(name)
         if not default.is_file():
             flag = "--motions" if name == "motions" else f"--{name}"
             raise MissingTable(f"no {name} file: none given ({flag}), no {names[0]} beside "
