@@ -7,7 +7,7 @@
 - id: foon-validate
   name: validate FOON files
   description: Check FOON subgraph and universal files for syntax, structure, time and id problems.
-  entry: python -m foon_tui.hook
+  entry: python -m foon_tui.cli.hook
   language: python
   types: [text]
   # FOON files: *.foon and *.foon.json anywhere; *.txt named after FOON (FOON.txt) or inside

@@ -49,8 +49,8 @@ def make_workspace(tmp: Path) -> Path:
 CHILD = r"""
 import asyncio, os, sys, time
 t0 = float(os.environ["BENCH_T0"])
-from foon_tui.app import make_app
-from foon_tui.workspace import open_workspace
+from foon_tui.tui.app import make_app
+from foon_tui.annotate.workspace import open_workspace
 app = make_app(open_workspace(sys.argv[1]), cursor_blink=False, watch_interval=None)
 async def main():
     async with app.run_test(size=(160, 48)) as pilot:
@@ -85,9 +85,9 @@ def first_paint(root: Path, runs: int) -> None:
 
 
 async def keystrokes(root: Path, n: int) -> None:
-    from foon_tui.app import make_app
-    from foon_tui.widgets.editor.unit_editor import UnitEditor
-    from foon_tui.workspace import open_workspace
+    from foon_tui.tui.app import make_app
+    from foon_tui.tui.widgets.editor.unit_editor import UnitEditor
+    from foon_tui.annotate.workspace import open_workspace
 
     app = make_app(open_workspace(root), cursor_blink=False, watch_interval=None)
     stamps: dict[str, float] = {}
@@ -147,9 +147,9 @@ async def keystrokes(root: Path, n: int) -> None:
 
 def big_file_checks(root: Path) -> None:
     """The check per keystroke on the largest FOON-111 file (whole-file validation)."""
-    from foon_tui.editing import draft_from_unit
-    from foon_tui.session import Session
-    from foon_tui.workspace import open_workspace
+    from foon_tui.annotate.editing import draft_from_unit
+    from foon_tui.annotate.session import Session
+    from foon_tui.annotate.workspace import open_workspace
 
     if not FOON111.is_dir():
         return
@@ -169,9 +169,9 @@ def big_file_checks(root: Path) -> None:
 
 
 def saves(root: Path, n: int) -> None:
-    from foon_tui.editing import draft_from_unit
-    from foon_tui.session import Session
-    from foon_tui.workspace import open_workspace
+    from foon_tui.annotate.editing import draft_from_unit
+    from foon_tui.annotate.session import Session
+    from foon_tui.annotate.workspace import open_workspace
 
     s = Session(open_workspace(root))
     s.load()

@@ -30,13 +30,13 @@ from textual.widgets import Input
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from foon_tui.keymap import bindings
+from foon_tui.tui.keymap import bindings
 from foon_tui.times import Reading, TimeFormat
-from foon_tui.video import VideoSettings
-from foon_tui.widgets.video.actions import VideoActions
-from foon_tui.widgets.video.keys import VIDEO
-from foon_tui.widgets.video.pane import VideoPane
-from foon_tui.widgets.video.timelog_view import TimelogView
+from foon_tui.video.controller import VideoSettings
+from foon_tui.tui.widgets.video.actions import VideoActions
+from foon_tui.tui.widgets.video.keys import VIDEO
+from foon_tui.tui.widgets.video.pane import VideoPane
+from foon_tui.tui.widgets.video.timelog_view import TimelogView
 
 
 def report(name: str, values: list[float], target: float | None = None) -> None:

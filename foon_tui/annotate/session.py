@@ -1,0 +1,337 @@
+"""What the annotator app knows about a workspace, without any UI.
+
+A :class:`Session` loads the workspace (base universal FOON, every subgraph,
+kitchens, utensils, motion rates) into one :class:`~foon_tui.index.UniversalIndex`,
+opens subgraph files as :class:`~foon_tui.annotate.document.Document` objects, checks unit
+drafts, saves and merges files live, and runs searches. The app calls the slow
+parts (:meth:`Session.load`, :meth:`Session.save`, :meth:`Session.search`) from
+worker threads; ``lock`` serialises every use of the index between them.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..diagnostics import Diagnostic
+from .document import Document, IdAllocator, combine_ids, file_ids
+from .editing import DraftCheck, UnitDraft, check_draft
+from ..index import UniversalIndex
+from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
+from ..parse import ParseResult, parse_text, read_file, reading_of
+from .workspace import Workspace
+
+
+@dataclass
+class LoadReport:
+    files: int = 0
+    units_read: int = 0
+    seconds: float = 0.0
+    problems: list[str] = field(default_factory=list)  # 'path:line:col: message' lines
+
+
+@dataclass
+class Duplicate:
+    unit_index: int  # in the saved file
+    first: Provenance  # where the universal FOON already had it
+
+    def message(self) -> str:
+        return f"Duplicate of a unit from {self.first.file}:{self.first.line or 0}"
+
+
+@dataclass
+class SaveReport:
+    display: str
+    units: int
+    added: int  # units of the file new to the universal FOON since the last save
+    removed: int  # units of the old file no longer in it
+    duplicates: list[Duplicate]
+    seconds: float  # write + merge
+
+
+def _label_counts(units) -> Counter[str]:
+    c: Counter[str] = Counter()
+    for u in units:
+        for o in (*u.inputs, *u.outputs):
+            c[o.label] += 1
+    return c
+
+
+class Session:
+    def __init__(self, workspace: Workspace) -> None:
+        self.ws = workspace
+        self.lock = threading.RLock()
+        self.index = UniversalIndex()
+        self.results: dict[str, ParseResult] = {}  # subgraph files as on disk, by display name
+        self.base_files: list[str] = []
+        self.documents: dict[str, Document] = {}
+        self.rates: MotionRates | None = None
+        self.utensils: list[str] = []
+        self.kitchen_paths: dict[str, Path] = {}
+        self._kitchens: dict[str, list[KitchenItem]] = {}
+        self.known_objects: set[str] = set()
+        self._context = None  # validate.ValidationContext, rebuilt after a change
+        self._context_generation = -1
+        self._file_ids: dict[str, dict] = {}  # per subgraph file: label -> id
+        self._hints: tuple[int, dict] | None = None
+        self.loaded = False
+        self.generation = 0  # bumped whenever the index changes, for caches
+
+    # --- loading -------------------------------------------------------------
+    def subgraph_paths(self) -> list[Path]:
+        return self.ws.subgraph_files()
+
+    def display(self, path: Path) -> str:
+        return self.ws.rel(path)
+
+    def load(self) -> LoadReport:
+        """Read everything; the heavy part, run in a worker thread."""
+        from ..tables import TableError, load_motion_rates, load_object_list, load_utensils
+
+        t0 = time.perf_counter()
+        report = LoadReport()
+        index = UniversalIndex()
+        base: list[str] = []
+        for f in self.ws.universal_files():
+            shown = self.display(f)
+            r = read_file(f, shown)
+            report.problems.extend(str(d) for d in r.diagnostics if d.code == "FOON100")
+            index.extend(r.subgraph.units)
+            base.append(shown)
+            report.files += 1
+            report.units_read += len(r.subgraph.units)
+        results: dict[str, ParseResult] = {}
+        for f in self.subgraph_paths():
+            shown = self.display(f)
+            r = read_file(f, shown)
+            results[shown] = r
+            index.extend(r.subgraph.units)
+            report.files += 1
+            report.units_read += len(r.subgraph.units)
+        rates = None
+        utensils: list[str] = []
+        if (mf := self.ws.motions_file()) is not None:
+            try:
+                rates = load_motion_rates(mf)
+            except TableError as exc:
+                report.problems.append(str(exc))
+        if (uf := self.ws.utensils_file()) is not None:
+            try:
+                utensils = load_utensils(uf)
+            except TableError as exc:
+                report.problems.append(str(exc))
+        kitchens = {self.display(p): p for p in self.ws.kitchen_files()}
+        objects = set(utensils)
+        for name, p in kitchens.items():
+            try:
+                items = load_object_list(p)
+            except TableError as exc:
+                report.problems.append(str(exc))
+                continue
+            self._kitchens[name] = items
+            for item in items:
+                objects.add(item.label)
+                if item.container:
+                    objects.add(item.container)
+        with self.lock:
+            self.index = index
+            self.results = results
+            self.base_files = base
+            self.rates = rates
+            self.utensils = utensils
+            self.kitchen_paths = {k: v for k, v in kitchens.items() if k in self._kitchens}
+            self.known_objects = objects
+            self._file_ids = {name: file_ids(r.subgraph) for name, r in results.items()}
+            self.loaded = True
+            self.generation += 1
+        self.warm()
+        report.seconds = time.perf_counter() - t0
+        return report
+
+    @property
+    def context(self):
+        """What files are validated against: the universal FOON's vocabulary, the motion
+        table and the kitchen and utensil names, as ``foon validate --universal`` does.
+        Rebuilt on first use after the universal FOON changed (not in the save)."""
+        with self.lock:
+            if self._context_generation != self.generation:
+                from ..validate import ValidationContext
+
+                if not self.loaded:
+                    return None
+                self._context = ValidationContext.from_index(
+                    self.index, rates=self.rates, objects=self.known_objects)
+                self._context_generation = self.generation
+            return self._context
+
+    def warm(self) -> None:
+        """Build the context and the id hints now (in a worker), not on the next keystroke."""
+        _ = self.context, self.hints
+
+    @property
+    def hints(self) -> dict[str, dict[str, int]]:
+        """label -> id across the workspace's indexed files, for new ids."""
+        with self.lock:
+            if self._hints is None or self._hints[0] != self.generation:
+                self._hints = (self.generation, combine_ids(self._file_ids.values()))
+            return self._hints[1]
+
+    # --- documents -------------------------------------------------------------
+    def open(self, path: Path) -> Document:
+        """The open document of ``path``, reading it on first use (from a worker)."""
+        shown = self.display(path)
+        with self.lock:
+            doc = self.documents.get(shown)
+        if doc is None:
+            doc = Document.open(path, shown)
+            with self.lock:
+                doc = self.documents.setdefault(shown, doc)
+        return doc
+
+    def new_document(self, name: str, *, source: str | None = None,
+                     dialect: Dialect | None = None) -> Document:
+        name = name.strip()
+        if not name.endswith((".txt", ".foon")):
+            name += ".txt"
+        path = self.ws.new_file_dir / name if "/" not in name else self.ws.path(name)
+        shown = self.display(path)
+        if path.exists() or shown in self.documents:
+            raise FileExistsError(f"{shown} already exists; open it with ctrl+o instead")
+        doc = Document.new(path, shown, dialect=dialect or self.ws.config.editor.dialect,
+                           source=source)
+        self.documents[shown] = doc
+        return doc
+
+    def allocator(self, doc: Document) -> IdAllocator | None:
+        return doc.allocator(self.hints)
+
+    # --- checking ---------------------------------------------------------
+    def check(self, doc: Document, draft: UnitDraft, index: int | None,
+              insert_at: int | None = None) -> DraftCheck:
+        """Exactly the diagnostics ``foon validate`` gives the draft's unit, once stored."""
+        return check_draft(doc.subgraph, doc.display, draft, index, self.allocator(doc),
+                           self.context, reading=reading_of(doc.result), insert_at=insert_at)
+
+    def file_diagnostics(self, doc: Document) -> tuple[ParseResult, list[Diagnostic]]:
+        """The current contents of ``doc`` as ``foon validate`` would check them."""
+        from ..validate import validate
+
+        if doc.subgraph is doc.saved and doc.exists:
+            result = doc.result
+        else:
+            result = parse_text(doc.text(), doc.display)
+        return result, validate(result, self.context)
+
+    # --- saving and live merge ---------------------------------------------
+    def save(self, doc: Document, *, force: bool = False) -> SaveReport:
+        """Write ``doc`` atomically, then merge it into the universal FOON."""
+        t0 = time.perf_counter()
+        with self.lock:
+            result = doc.save(force=force)
+            report = self.merge(doc.display, result)
+        report.seconds = time.perf_counter() - t0
+        return report
+
+    def merge(self, display: str, result: ParseResult) -> SaveReport:
+        """Replace the units of file ``display`` in the index with ``result``'s."""
+        with self.lock:
+            old = self.results.get(display)
+            before = {u.key for u in old.subgraph.units} if old is not None else set()
+            removed = self.index.remove_file(display)
+            duplicates: list[Duplicate] = []
+            added = 0
+            for i, u in enumerate(result.subgraph.units):
+                res = self.index.add(u)
+                if u.key in before:
+                    continue  # it was already in this file: not news
+                if res.added:
+                    added += 1
+                    continue
+                others = [p for p in res.provenance if p not in u.provenance]
+                if others:
+                    duplicates.append(Duplicate(i, others[0]))
+            self.results[display] = result
+            self._file_ids[display] = file_ids(result.subgraph)
+            self.generation += 1
+        after = {u.key for u in result.subgraph.units}
+        return SaveReport(display, len(result.subgraph.units), added,
+                          len(before - after) if removed else 0, duplicates, 0.0)
+
+    # --- vocabulary and goals -----------------------------------------------
+    def vocabulary(self, kind: str) -> Counter[str]:
+        """Labels, states or motions of the universal FOON with their counts."""
+        with self.lock:
+            if kind == "labels":
+                return Counter(self.index.labels)
+            if kind == "states":
+                return Counter(self.index.states)
+            if kind == "motions":
+                c = Counter(self.index.motions)
+                for m in self.rates.rates if self.rates else ():
+                    c.setdefault(m, 0)
+                return c
+        raise ValueError(kind)
+
+    def objects(self) -> list[ObjectNode]:
+        with self.lock:
+            return self.index.objects()
+
+    def provenance(self, unit) -> tuple[Provenance, ...]:
+        with self.lock:
+            return self.index.provenance(unit)
+
+    # --- kitchens ------------------------------------------------------------
+    @property
+    def kitchen_names(self) -> list[str]:
+        return list(self.kitchen_paths)
+
+    def kitchen(self, name: str) -> list[KitchenItem]:
+        return self._kitchens.get(name, [])
+
+    # --- search ----------------------------------------------------------------
+    def goal_choices(self) -> dict[str, tuple[object, int]]:
+        """Every object of the universal FOON as search sees it: text -> (identity, uses)."""
+        from ..search import Obj, view_of
+
+        with self.lock:
+            cached = getattr(self, "_goal_cache", None)
+            if cached is not None and cached[0] == self.generation:
+                return cached[1]
+            out: dict[str, tuple[object, int]] = {}
+            by_ident: dict[object, str] = {}
+            for o in self.index.objects():
+                v = view_of(o)
+                n = self.index.object_count(o)
+                text = by_ident.get(v.identity)
+                if text is None:
+                    text = Obj.of_view(v).describe()
+                    if text in out:  # same text, other identity: keep both apart
+                        text = f"{text} #{len(out)}"
+                    by_ident[v.identity] = text
+                    out[text] = (v.identity, n)
+                else:
+                    ident, m = out[text]
+                    out[text] = (ident, m + n)
+            self._goal_cache = (self.generation, out)
+            return out
+
+    @staticmethod
+    def describe_goal(obj: ObjectNode) -> str:
+        from ..search import Obj, view_of
+
+        return Obj.of_view(view_of(obj)).describe()
+
+    def search(self, goal, algorithm: str, kitchen: str | None):
+        """Run one search (in a worker thread); ``goal`` is an identity, node or item."""
+        from ..search import Kitchen, search
+
+        with self.lock:
+            k = self._kitchen_cache.get(kitchen) if hasattr(self, "_kitchen_cache") else None
+            if k is None:
+                if not hasattr(self, "_kitchen_cache"):
+                    self._kitchen_cache = {}
+                k = self._kitchen_cache[kitchen] = Kitchen(self.kitchen(kitchen or ""))
+            return search(self.index, goal, k, self.utensils, self.rates, algorithm)

@@ -1,0 +1,427 @@
+"""An annotation workspace: where its files are, and its ``foon.toml``.
+
+A workspace is a folder holding subgraph files (the annotator's and others'),
+optionally a base universal FOON, kitchen, utensils and motion-rate tables,
+videos and timestamp logs. ``foon.toml`` names them; every key is optional and
+falls back to the defaults documented in :data:`CONFIG_TEMPLATE`. A folder is a
+workspace when it has a ``foon.toml`` or a ``subgraphs/`` folder.
+
+When ``foon tui`` is started outside a workspace it opens the demo workspace:
+``data/demo`` copied to a per-user folder, so the bundled files never change.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import shutil
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from ..bundled import data_dir, default_table  # data_dir is re-exported for tests and commands
+from ..video.marking import MAX_OFFSET_MS
+
+CONFIG_NAME = "foon.toml"
+STATE_DIR = ".foon"
+
+CONFIG_TEMPLATE = """\
+# foon.toml: a FOON annotation workspace.
+#
+# Every key is optional: the values below are the defaults used when a key (or
+# this whole file) is missing. Paths are relative to this file; a path may also
+# be absolute. A list of paths may name files and folders (folders are searched
+# for *.txt, *.foon and *.foon.json FOON files).
+
+[workspace]
+# Subgraph files: yours and other annotators'.
+subgraphs = ["subgraphs"]
+# Base universal FOON files (any dialect). The universal FOON the app shows is
+# these merged with every subgraph above. Empty: the subgraphs alone.
+universal = []
+# Kitchens (JSON object lists, as kitchen.json) offered by the search pane.
+# When none exists, the bundled data/default-kitchen.json is used.
+kitchens = ["kitchen.json", "kitchens"]
+# Utensils (one label per line) and motion success rates (label<TAB>rate).
+# When missing, the bundled data/default-utensils.txt and data/default-motions.txt are used.
+utensils = "utensils.txt"
+motions = "motion.txt"
+# Videos and timestamp logs (SRT, WebVTT or time<TAB>text) for the video pane.
+videos = ["videos"]
+logs = ["logs"]
+
+[editor]
+# Dialect of new subgraph files: "indexed" (O12, S3, M7 with times) or "unindexed".
+dialect = "indexed"
+# Folder where new subgraph files are created.
+new_files = "subgraphs"
+
+[journal]
+# Unsaved edits are journalled here and offered back after a crash or kill -9.
+dir = ".foon/journal"
+
+[video]
+# The video pane plays the video with mpv (in its own window) and marks motion
+# times at the playhead. A subgraph's video is the local file its '# Source:'
+# header names (relative to the subgraph file or to this folder, or by file
+# name in the [workspace] videos folders); else the one below; alt+shift+v
+# chooses one in the app.
+# Milliseconds subtracted from every start/end mark taken at the playhead
+# (the annotator's reaction time; -10000..10000).
+reaction_offset_ms = 0
+# The video for subgraphs whose '# Source:' names no local file. Empty: none.
+video = ""
+# The timestamp log to follow (SRT, WebVTT or time<TAB>text). Empty: the
+# .srt/.vtt/.tsv/.log named like the video, beside it or in the logs folders,
+# else the marks log below.
+timelog = ""
+# Append every mark to <video name>.marks.tsv beside the video.
+marks_log = true
+# Attach to an mpv you started with 'mpv --input-ipc-server=PATH' instead of
+# starting one. Empty: start mpv on a socket in a private (0700) folder.
+mpv_socket = ""
+# The mpv program, and extra options for it, e.g. ["--vo=null"] or "--mute=yes".
+mpv = "mpv"
+mpv_args = []
+
+[keys]
+# Remap any key binding by its id; several keys are separated by commas.
+# 'foon tui --keys' lists every id with its default key. For example:
+# save = "ctrl+s"
+# apply-unit = "ctrl+r,f9"
+"""
+
+
+class ConfigError(Exception):
+    """A problem with ``foon.toml``; ``str()`` is ``path:line:col: message``."""
+
+    def __init__(self, path: str, line: int, col: int, message: str) -> None:
+        super().__init__(f"{path}:{line}:{col}: {message}")
+        self.path, self.line, self.col, self.message = path, line, col, message
+
+
+class WorkspaceError(Exception):
+    """The path given to ``foon tui`` or ``foon init`` cannot be used."""
+
+
+def _as_list(value: Any) -> Any:
+    return [value] if isinstance(value, str) else value
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class WorkspaceSection(_Section):
+    subgraphs: list[str] = Field(default_factory=lambda: ["subgraphs"])
+    universal: list[str] = Field(default_factory=list)
+    kitchens: list[str] = Field(default_factory=lambda: ["kitchen.json", "kitchens"])
+    utensils: str = "utensils.txt"
+    motions: str = "motion.txt"
+    videos: list[str] = Field(default_factory=lambda: ["videos"])
+    logs: list[str] = Field(default_factory=lambda: ["logs"])
+
+    _lists = field_validator("subgraphs", "universal", "kitchens", "videos", "logs",
+                             mode="before")(_as_list)
+
+
+class EditorSection(_Section):
+    dialect: Literal["indexed", "unindexed"] = "indexed"
+    new_files: str = "subgraphs"
+
+
+class JournalSection(_Section):
+    dir: str = ".foon/journal"
+
+
+class VideoSection(_Section):
+    """``[video]``: the video pane's settings (:mod:`foon_tui.video.controller` reads them)."""
+
+    reaction_offset_ms: int = Field(0, ge=-MAX_OFFSET_MS, le=MAX_OFFSET_MS)
+    video: str | None = None
+    timelog: str | None = None
+    marks_log: bool = True
+    mpv_socket: str | None = None
+    mpv: str = "mpv"
+    mpv_args: list[str] = Field(default_factory=list)
+
+    @field_validator("mpv_args", mode="before")
+    @classmethod
+    def _split_args(cls, value: Any) -> Any:
+        return value.split() if isinstance(value, str) else value
+
+    @field_validator("video", "timelog", "mpv_socket", mode="before")
+    @classmethod
+    def _empty_is_none(cls, value: Any) -> Any:
+        return None if isinstance(value, str) and not value.strip() else value
+
+    @field_validator("mpv", mode="before")
+    @classmethod
+    def _default_mpv(cls, value: Any) -> Any:
+        return "mpv" if isinstance(value, str) and not value.strip() else value
+
+
+class Config(_Section):
+    workspace: WorkspaceSection = WorkspaceSection()
+    editor: EditorSection = EditorSection()
+    journal: JournalSection = JournalSection()
+    video: VideoSection = VideoSection()
+    keys: dict[str, str] = Field(default_factory=dict)
+
+
+_TOML_POS = re.compile(r"\(at line (\d+), column (\d+)\)")
+
+
+def _line_of_key(text: str, loc: tuple) -> int:
+    """Best-effort line of ``[section] key`` in the TOML text, for error messages."""
+    section = str(loc[0]) if loc else ""
+    key = str(loc[1]) if len(loc) > 1 else None
+    current = ""
+    first_section_line = 1
+    for n, line in enumerate(text.splitlines(), start=1):
+        s = line.strip()
+        if s.startswith("[") and s.endswith("]"):
+            current = s.strip("[]").strip()
+            if current == section:
+                first_section_line = n
+            continue
+        if current == section and key and re.match(rf"[\"']?{re.escape(key)}[\"']?\s*=", s):
+            return n
+    return first_section_line
+
+
+def parse_config(text: str, path: str = CONFIG_NAME) -> Config:
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        m = _TOML_POS.search(str(exc))
+        line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
+        msg = _TOML_POS.sub("", str(exc)).strip().lower()
+        raise ConfigError(path, line, col, f"invalid TOML: {msg}") from None
+    try:
+        return Config.model_validate(raw)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = tuple(err["loc"])
+        where = ".".join(str(p) for p in loc) or "top level"
+        if err["type"] == "extra_forbidden":
+            msg = f"unknown setting '{where}' (see the comments of 'foon init' for every setting)"
+        else:
+            msg = f"setting '{where}': {err['msg'].lower()}"
+        raise ConfigError(path, _line_of_key(text, loc), 1, msg) from None
+
+
+def load_config(root: Path) -> Config:
+    path = root / CONFIG_NAME
+    if not path.is_file():
+        return Config()
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(str(path), 1, 1, f"cannot read: {exc}") from None
+    return parse_config(text, str(path))
+
+
+def is_workspace(folder: Path) -> bool:
+    return (folder / CONFIG_NAME).is_file() or (folder / "subgraphs").is_dir()
+
+
+def _foon_files(paths: list[Path]) -> list[Path]:
+    from ..files import expand_paths
+
+    files, _missing = expand_paths(p for p in paths if p.exists())
+    seen: dict[Path, None] = {}
+    for f in files:
+        seen.setdefault(f.resolve(), None)
+    return list(seen)
+
+
+@dataclass
+class Workspace:
+    root: Path
+    config: Config = field(default_factory=Config)
+    demo: bool = False
+    # Things the app says once it is up (the demo notice, for one).
+    notes: list[str] = field(default_factory=list)
+    # A file to open first (``foon tui path/to/file.txt``).
+    initial_file: Path | None = None
+
+    @property
+    def name(self) -> str:
+        return "demo" if self.demo else self.root.name or str(self.root)
+
+    def path(self, text: str) -> Path:
+        p = Path(os.path.expanduser(text))
+        return p if p.is_absolute() else self.root / p
+
+    def rel(self, path: str | Path) -> str:
+        """How a file is named in diagnostics and provenance: relative to the workspace."""
+        p = Path(path)
+        try:
+            return p.resolve().relative_to(self.root.resolve()).as_posix()
+        except ValueError:
+            return str(path)
+
+    # --- what the workspace holds ---------------------------------------
+    def subgraph_files(self) -> list[Path]:
+        paths = [self.path(p) for p in self.config.workspace.subgraphs]
+        if not self.config_file.is_file() and not any(p.exists() for p in paths):
+            paths = [self.root]  # a plain folder of FOON files
+        universal = {p for p in self.universal_files()}
+        return [f for f in _foon_files(paths) if f not in universal]
+
+    def universal_files(self) -> list[Path]:
+        return _foon_files([self.path(p) for p in self.config.workspace.universal])
+
+    def kitchen_files(self) -> list[Path]:
+        found: list[Path] = []
+        for p in (self.path(x) for x in self.config.workspace.kitchens):
+            if p.is_dir():
+                found.extend(sorted(p.glob("*.json")))
+            elif p.is_file():
+                found.append(p)
+        default = default_table("kitchen")
+        if not found and default.is_file():
+            found.append(default)
+        return found
+
+    def _table(self, name: str, kind: str) -> Path | None:
+        p = self.path(name)
+        if p.is_file():
+            return p
+        d = default_table(kind)
+        return d if d.is_file() else None
+
+    def utensils_file(self) -> Path | None:
+        return self._table(self.config.workspace.utensils, "utensils")
+
+    def motions_file(self) -> Path | None:
+        return self._table(self.config.workspace.motions, "motions")
+
+    def video_dirs(self) -> list[Path]:
+        return [self.path(p) for p in self.config.workspace.videos]
+
+    def log_dirs(self) -> list[Path]:
+        return [self.path(p) for p in self.config.workspace.logs]
+
+    @property
+    def config_file(self) -> Path:
+        return self.root / CONFIG_NAME
+
+    @property
+    def new_file_dir(self) -> Path:
+        return self.path(self.config.editor.new_files)
+
+    @property
+    def journal_dir(self) -> Path:
+        d = self.path(self.config.journal.dir)
+        if _writable(d):
+            return d
+        # A read-only workspace still gets a journal, in the user's state folder.
+        digest = hashlib.sha1(str(self.root.resolve()).encode()).hexdigest()[:12]
+        return _user_dir("XDG_STATE_HOME", ".local/state") / "journal" / digest
+
+    @property
+    def state_file(self) -> Path:
+        return self.journal_dir.parent / "state.json"
+
+
+def _writable(folder: Path) -> bool:
+    p = folder
+    while not p.exists():
+        if p.parent == p:
+            return False
+        p = p.parent
+    return os.access(p, os.W_OK)
+
+
+def _user_dir(env: str, fallback: str) -> Path:
+    base = os.environ.get(env)
+    return (Path(base) if base else Path.home() / fallback) / "foon-tui"
+
+
+def open_workspace(folder: str | Path) -> Workspace:
+    root = Path(folder).expanduser()
+    if not root.exists():
+        raise WorkspaceError(f"{folder}: no such folder (create a workspace with 'foon init {folder}')")
+    if root.is_file():
+        parent = root.resolve().parent
+        for candidate in (parent, *parent.parents):
+            if is_workspace(candidate):
+                ws = open_workspace(candidate)
+                break
+        else:
+            ws = Workspace(root=parent, config=load_config(parent))
+        ws.initial_file = root.resolve()
+        return ws
+    return Workspace(root=root.resolve(), config=load_config(root))
+
+
+def demo_source() -> Path:
+    return data_dir() / "demo"
+
+
+def demo_workspace(target: Path | None = None) -> Workspace:
+    """The demo: ``data/demo`` copied once to a per-user folder (or ``target``)."""
+    src = demo_source()
+    if not src.is_dir():
+        raise WorkspaceError(f"{src}: the bundled demo workspace is missing; reinstall foon-tui")
+    dest = target or (_user_dir("XDG_DATA_HOME", ".local/share") / "demo")
+    if not (dest / CONFIG_NAME).is_file():
+        dest.mkdir(parents=True, exist_ok=True)
+        shutil.copytree(src, dest, dirs_exist_ok=True)
+    ws = open_workspace(dest)
+    ws.demo = True
+    ws.notes.append(
+        f"Demo workspace (a copy of data/demo in {dest}). "
+        "Run 'foon init DIR' to create your own, then 'foon tui DIR'."
+    )
+    return ws
+
+
+def discover(path: str | Path | None = None, cwd: Path | None = None) -> Workspace:
+    """``foon tui [WORKSPACE]``: the folder given, else the current one, else the demo."""
+    if path is not None:
+        return open_workspace(path)
+    here = cwd or Path.cwd()
+    if is_workspace(here):
+        return open_workspace(here)
+    return demo_workspace()
+
+
+def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = False) -> list[Path]:
+    """Create a workspace; returns what was created. Existing files are kept."""
+    root = Path(folder).expanduser()
+    config = root / CONFIG_NAME
+    if config.exists() and not force:
+        raise WorkspaceError(f"{config}: already a workspace (use --force to rewrite foon.toml)")
+    created: list[Path] = []
+    for sub in ("subgraphs", "videos", "logs", "kitchens"):
+        d = root / sub
+        if not d.exists():
+            d.mkdir(parents=True)
+            created.append(d)
+    from ..atomic import write_atomic
+
+    # The demo's own foon.toml names its base universal FOON; a plain workspace starts blank.
+    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else CONFIG_TEMPLATE.encode()
+    write_atomic(config, template)
+    created.append(config)
+    ignore = root / ".gitignore"
+    if not ignore.exists():
+        ignore.write_text(f"# the app's journal of unsaved edits\n{STATE_DIR}/\n")
+        created.append(ignore)
+    if demo:
+        src = demo_source()
+        for f in sorted(src.rglob("*")):
+            if f.is_file() and f.name != CONFIG_NAME and not f.name.startswith("."):
+                dest = root / f.relative_to(src)
+                if not dest.exists():
+                    dest.parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copy2(f, dest)
+                    created.append(dest)
+    return created

@@ -1,0 +1,6 @@
+"""The ``foon`` command line: the dispatcher, reports, the pre-commit hook and one
+module per subcommand under ``commands/``."""
+
+from .dispatch import main
+
+__all__ = ["main"]

@@ -1,0 +1,212 @@
+"""``foon compare``: unit counts and success rates of retrieval algorithms over many goals."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .search import ALGORITHMS, InputError, add_table_options, load_inputs
+
+EPILOG = """\
+examples:
+  foon compare --foon universal/ --goals universal/goal_nodes.json
+  foon compare --foon universal/FOON.txt --goals goals.json --algorithm bfs ids --format csv
+  foon compare --foon universal/ --goals universal/goal_nodes.json --format json > table.json
+
+Prints two tables, goal x algorithm: the number of units in each task tree and the
+average success rate of its motions. A goal an algorithm cannot make shows 'not found'.
+--kitchen, --utensils and --motions default as for 'foon search'.
+
+exit codes: 0 every goal found by every algorithm, 1 some not found, 2 bad input.
+"""
+
+NOT_FOUND = "not found"
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from ..dispatch import add_command
+
+    p = add_command(
+        sub,
+        "compare",
+        help="compare retrieval algorithms over a list of goals",
+        description="Run retrieval algorithms on every goal of a goal list and tabulate the "
+        "task trees' unit counts and average success rates.",
+        epilog=EPILOG,
+    )
+    add_table_options(p)
+    p.add_argument("--goals", required=True, metavar="GOALS.json",
+                   help="goal list in the format of goal_nodes.json")
+    p.add_argument("--algorithm", nargs="+", action="extend", choices=ALGORITHMS,
+                   metavar="ALG", help=f"algorithms to run (default: all: {', '.join(ALGORITHMS)})")
+    p.add_argument("--format", choices=("markdown", "csv", "json"), default="markdown",
+                   help="output format (default: markdown)")
+    p.set_defaults(func=run)
+
+
+def _names(goals) -> list[str]:
+    """Row names: labels, numbered when a label repeats."""
+    from collections import Counter
+
+    counts = Counter(g.label for g in goals)
+    seen: Counter[str] = Counter()
+    out = []
+    for g in goals:
+        seen[g.label] += 1
+        out.append(g.label if counts[g.label] == 1 else f"{g.label} #{seen[g.label]}")
+    return out
+
+
+class _Progress:
+    """A rich progress bar on stderr, shown only on a terminal once a run takes a while."""
+
+    AFTER = 0.5  # seconds before the bar appears
+
+    def __init__(self, total: int) -> None:
+        import time
+
+        self.total, self.done, self.clock = total, 0, time.perf_counter
+        self.started = self.clock()
+        self.bar = None
+        self.task = None
+        self.enabled = sys.stderr.isatty()
+
+    def advance(self, n: int = 1) -> None:
+        self.done += n
+        if self.bar is None and self.enabled and self.done < self.total and (
+                self.clock() - self.started > self.AFTER):
+            from rich.console import Console
+            from rich.progress import Progress
+
+            self.bar = Progress(console=Console(stderr=True), transient=True)
+            self.bar.start()
+            self.task = self.bar.add_task("searching", total=self.total, completed=self.done)
+        elif self.bar is not None:
+            self.bar.update(self.task, completed=self.done)
+
+    def stop(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
+
+
+def run(args: argparse.Namespace) -> int:
+    from ...search import Kitchen, search
+    from ...search.goals import GoalError, resolve_item
+    from ...tables import TableError, load_object_list
+
+    algorithms = list(dict.fromkeys(args.algorithm or ALGORITHMS))
+    try:
+        prepared, tables, _ = load_inputs(args)
+        goals = load_object_list(args.goals)
+    except (InputError, TableError) as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    if not goals:
+        print(f"{args.goals}:1:1: the goal list is empty", file=sys.stderr)
+        return 2
+    names = _names(goals)
+    kitchen = Kitchen(tables.kitchen)
+    utensils = frozenset(tables.utensils)
+    rows: list[tuple[str, object, dict]] = []  # (name, goal item, {algorithm: result})
+    bad = 0
+    progress = _Progress(len(goals) * len(algorithms))
+    try:
+        for name, item in zip(names, goals):
+            try:
+                ident = resolve_item(prepared, item)
+            except GoalError as exc:
+                print(f"{args.goals}: goal {name!r}: {exc}", file=sys.stderr)
+                bad += 1
+                rows.append((name, item, {}))
+                progress.advance(len(algorithms))
+                continue
+            results = {}
+            for alg in algorithms:
+                results[alg] = search(prepared, ident, kitchen, utensils, tables.rates, alg)
+                progress.advance()
+            rows.append((name, item, results))
+    finally:
+        progress.stop()
+    if args.format == "json":
+        text = _json(rows, algorithms)
+    elif args.format == "csv":
+        text = _csv(rows, algorithms)
+    else:
+        text = _markdown(rows, algorithms)
+    for line in tables.paths.describe():
+        print(line, file=sys.stderr)
+    sys.stdout.write(text)
+    if bad:
+        return 2
+    return 0 if all(r.found for _, _, res in rows for r in res.values()) else 1
+
+
+def _cells(rows, algorithms, figure: str) -> list[list[str]]:
+    out = []
+    for name, _, results in rows:
+        cells = [name]
+        for alg in algorithms:
+            r = results.get(alg)
+            if r is None:
+                cells.append("unknown goal")
+            elif not r.found:
+                cells.append(NOT_FOUND)
+            elif figure == "unit_count":
+                cells.append(str(r.unit_count))
+            else:
+                v = r.average_success_rate
+                cells.append("n/a" if v is None else f"{v:.4f}")
+        out.append(cells)
+    return out
+
+
+def _markdown(rows, algorithms) -> str:
+    def table(cells: list[list[str]]) -> list[str]:
+        head = ["goal", *algorithms]
+        widths = [max(len(r[i]) for r in [head, *cells]) for i in range(len(head))]
+
+        def line(r: list[str]) -> str:
+            return "| " + " | ".join(
+                c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))
+            ) + " |"
+
+        sep = "|" + "|".join(("-" * (w + 1) + ":") if i else ("-" * (w + 2))
+                             for i, w in enumerate(widths)) + "|"
+        return [line(head), sep, *(line(r) for r in cells)]
+
+    out = ["## Unit counts", "", *table(_cells(rows, algorithms, "unit_count")), "",
+           "## Average success rate", "", *table(_cells(rows, algorithms, "rate")), ""]
+    unknown = sorted({m for _, _, res in rows for r in res.values() for m in r.unknown_motions})
+    if unknown:
+        out += [f"Motions without a rate (left out of the averages): {', '.join(unknown)}", ""]
+    return "\n".join(out)
+
+
+def _csv(rows, algorithms) -> str:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["table", "goal", *algorithms])
+    for table, figure in (("unit_count", "unit_count"), ("average_success_rate", "rate")):
+        for cells in _cells(rows, algorithms, figure):
+            w.writerow([table, *cells])
+    return buf.getvalue()
+
+
+def _json(rows, algorithms) -> str:
+    import json
+
+    out = {"algorithms": algorithms, "goals": []}
+    for name, item, results in rows:
+        out["goals"].append({
+            "name": name,
+            "goal": item.model_dump(mode="json"),
+            "results": {alg: None if (r := results.get(alg)) is None else {
+                "found": r.found, "unit_count": r.unit_count, "depth": r.depth,
+                "average_success_rate": r.average_success_rate, "expanded": r.expanded,
+                "seconds": r.seconds,
+            } for alg in algorithms},
+        })
+    return json.dumps(out, indent=2) + "\n"

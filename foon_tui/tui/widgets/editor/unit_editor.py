@@ -1,0 +1,576 @@
+"""The unit editor: a form for one functional unit, checked on every keystroke.
+
+The form is a view of a :class:`~foon_tui.annotate.editing.UnitDraft`. Every change goes
+to the draft, which :meth:`Session.check` turns into FOON lines and validates in
+place in the file, so the diagnostics under the form are exactly those of
+``foon validate``. Structure edits (adding an object or a state) rebuild the
+rows; typing only updates the draft.
+
+For the video pane (issue 5): :meth:`UnitEditor.set_time` sets the motion's
+start or end field as if typed, and :meth:`UnitEditor.times` reads them.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Literal
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.await_complete import AwaitComplete
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.widget import Widget
+from textual.widgets import Checkbox, Input, Static
+
+from ....diagnostics import Diagnostic
+from ....annotate.editing import (
+    DraftCheck,
+    ObjectDraft,
+    StateDraft,
+    UnitDraft,
+    chain_draft,
+    draft_from_unit,
+    draft_lines,
+)
+from ...keymap import EDITOR, bindings
+from ...messages import DraftChanged
+from .completion import CompletingInput
+
+Path = tuple  # ("in"|"out", j, k|None, field) or ("motion", field)
+
+
+class FieldInput(CompletingInput):
+    """A field of the form; ``path`` says which part of the draft it edits."""
+
+    def __init__(self, path: Path, value: str, *, kind: str, placeholder: str, source,
+                 classes: str = "", disabled: bool = False) -> None:
+        super().__init__(value=value, kind=kind, source=source, placeholder=placeholder,
+                         classes=classes, compact=True, disabled=disabled)
+        self.path = path
+
+    def _watch_value(self, value: str) -> None:
+        super()._watch_value(value)
+        # Straight to the editor, not through Input.Changed: the diagnostics then land
+        # in the same screen update as the keystroke (a message hop costs a frame).
+        for node in self.ancestors:
+            if isinstance(node, UnitEditor):
+                node.field_changed(self.path, value)
+                break
+
+
+class MovedBox(Checkbox):
+    """The indexed dialect's motion flag, shown as the file writes it: 1 or 0."""
+
+    def __init__(self, path: Path, value: bool, disabled: bool = False) -> None:
+        super().__init__("moved", value, compact=True, disabled=disabled,
+                         tooltip="motion flag: 1 when the object moves in this unit")
+        self.path = path
+
+    @property
+    def BUTTON_INNER(self) -> str:  # Textual's name for the button's face
+        return "1" if self.value else "0"
+
+
+class Marker(Static):
+    """The one-cell gutter of a row: blank, or the worst diagnostic on its line."""
+
+    def __init__(self, role: tuple) -> None:
+        super().__init__(" ", classes="marker")
+        self.role = role
+        self.severity: str | None = None
+
+    def show(self, severity: str | None) -> None:
+        if severity == self.severity:
+            return  # an update re-lays out the screen: only when it changes
+        self.severity = severity
+        self.set_class(severity == "error", "-error")
+        self.set_class(severity == "warning", "-warning")
+        self.update("✗" if severity == "error" else "!" if severity == "warning" else " ",
+                    layout=False)  # one cell, always
+
+
+def update_if_changed(widget: Static, content, *, fixed: bool = False) -> None:
+    """``Static.update`` re-lays out the whole screen: skip it when nothing changed,
+    and skip the layout when the size cannot change (``fixed``, or unwrapped text with
+    as many lines as before)."""
+    key = content.markup if isinstance(content, Text) else str(content)
+    old = getattr(widget, "_shown_key", None)
+    if old == key:
+        return
+    widget._shown_key = key
+    lines = _height(widget, content)
+    same_size = fixed or (old is not None and lines is not None
+                          and getattr(widget, "_shown_lines", None) == lines)
+    widget._shown_lines = lines
+    widget.update(content, layout=not same_size)
+
+
+def _height(widget: Static, content) -> int | None:
+    """Lines ``content`` takes in ``widget`` as it is now (None: unknown)."""
+    if not isinstance(content, Text):
+        return None
+    if content.no_wrap:
+        return content.plain.count("\n") + 1
+    width = widget.content_region.width
+    if width <= 0 or not widget.is_mounted:
+        return None
+    return len(content.wrap(widget.app.console, width))
+
+
+def _expand(line: str, stop: int = 4) -> str:
+    """Tabs to spaces at every ``stop`` columns, for the raw-text view."""
+    out = ""
+    for i, part in enumerate(line.split("\t")):
+        if i:
+            out += " " * (stop - len(out) % stop)
+        out += part
+    return out
+
+
+def _default_draft() -> UnitDraft:
+    return UnitDraft(inputs=[ObjectDraft(states=[StateDraft()])], outputs=[
+        ObjectDraft(states=[StateDraft()])])
+
+
+class ObjectBlock(Vertical):
+    """One object: its label and flag, then one row per state."""
+
+    def __init__(self, side: str, j: int, obj: ObjectDraft, *, indexed: bool, source,
+                 read_only: bool) -> None:
+        super().__init__(classes="object-block")
+        self.side, self.j, self.obj = side, j, obj
+        self.indexed, self.source, self.read_only = indexed, source, read_only
+
+    def compose(self) -> ComposeResult:
+        side, j, o = self.side, self.j, self.obj
+        with Horizontal(classes="object-row row"):
+            yield Marker((side, j, None))
+            yield FieldInput((side, j, None, "label"), o.label, kind="labels",
+                             placeholder="object", source=self.source, classes="label",
+                             disabled=self.read_only)
+            if self.indexed:
+                yield MovedBox((side, j, None, "moved"), o.moved, disabled=self.read_only)
+        for k, s in enumerate(o.states):
+            with Horizontal(classes="state-row row"):
+                yield Marker((side, j, k))
+                yield FieldInput((side, j, k, "state"), s.label, kind="states",
+                                 placeholder="state", source=self.source, classes="state",
+                                 disabled=self.read_only)
+                yield FieldInput((side, j, k, "relation"), s.relation, kind="relation",
+                                 placeholder="[object] or {a,b}", source=self.source,
+                                 classes="relation", disabled=self.read_only)
+
+
+class UnitEditor(VerticalScroll):
+    """Add or edit one unit of the open file."""
+
+    BINDINGS = bindings(EDITOR)
+    HELP = """\
+**Unit editor.** Type the input objects, the motion and the output objects.
+Labels, states and motions complete from the universal FOON (Down opens the list,
+Tab or Enter takes a suggestion). Relations are `[object]` or `{a,b}`.
+Diagnostics below the form are those `foon validate` gives this unit in the file.
+**ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
+With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
+"""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self.session = None
+        self.doc = None
+        self.draft: UnitDraft = _default_draft()
+        self.index: int | None = None  # the unit being edited; None for a new one
+        self.insert_at: int | None = None  # where a new unit goes
+        self.check: DraftCheck | None = None
+        self._baseline: list[str] | None = None  # the lines as loaded, to tell edits
+        self._focus_path: Path | None = None
+        self._building = False
+        self._build_lock: asyncio.Lock | None = None
+        self._blocks_version = 0
+
+    # --- layout ----------------------------------------------------------
+    def compose(self) -> ComposeResult:
+        yield Static("No file open", id="editor-title")
+        yield Static("Inputs", classes="section")
+        yield Vertical(id="inputs")
+        yield Static("Motion", classes="section")
+        with Horizontal(id="motion-row", classes="row"):
+            yield Marker(("motion",))
+            yield FieldInput(("motion", "label"), "", kind="motions", placeholder="motion",
+                             source=self._source, classes="motion")
+            yield FieldInput(("motion", "start"), "", kind="time", placeholder="start",
+                             source=None, classes="time")
+            yield FieldInput(("motion", "end"), "", kind="time", placeholder="end",
+                             source=None, classes="time")
+        yield Static("Outputs", classes="section")
+        yield Vertical(id="outputs")
+        yield Static("", id="diagnostics")
+        yield Static("", id="raw")
+
+    def _source(self, kind: str):
+        app = self.app
+        return app.completion_source(kind) if hasattr(app, "completion_source") else ({}, [])
+
+    @property
+    def indexed(self) -> bool:
+        return self.doc is None or self.doc.dialect == "indexed"
+
+    @property
+    def read_only(self) -> bool:
+        return self.doc is not None and self.doc.read_only
+
+    # --- binding to a document ----------------------------------------------
+    # Each of these rebuilds the rows and returns an optionally-awaitable: key actions
+    # await it, so keys typed right after land in the new rows.
+    def bind(self, session, doc) -> AwaitComplete:
+        self.session, self.doc = session, doc
+        if doc is None:
+            self.index = self.insert_at = None
+            self.draft = _default_draft()
+            return self._rebuild()
+        if doc.units:
+            return self.load_unit(0 if self.index is None else min(self.index,
+                                                                    len(doc.units) - 1))
+        return self.new_unit(0)
+
+    def load_unit(self, index: int, focus: Path | None = None) -> AwaitComplete:
+        assert self.doc is not None
+        self.index, self.insert_at = index, None
+        self.draft = draft_from_unit(self.doc.units[index])
+        self._set_baseline()
+        return self._rebuild(focus)
+
+    def new_unit(self, insert_at: int | None = None, draft: UnitDraft | None = None,
+                 focus: Path | None = None) -> AwaitComplete:
+        n = len(self.doc.units) if self.doc is not None else 0
+        self.index = None
+        self.insert_at = n if insert_at is None else max(0, min(insert_at, n))
+        self.draft = draft or _default_draft()
+        self._baseline = [] if draft is not None else None
+        if draft is None:
+            self._set_baseline()
+        return self._rebuild(focus)
+
+    def load_draft(self, draft: UnitDraft, index: int | None,
+                   insert_at: int | None) -> AwaitComplete:
+        """Put back a journalled draft (its ``like`` is the unit it edits)."""
+        self.index, self.insert_at = index, insert_at
+        self.draft = draft
+        self._baseline = []
+        if index is not None and self.doc is not None and index < len(self.doc.units):
+            original = draft_from_unit(self.doc.units[index])
+            self._baseline = self._lines_of(original)
+        return self._rebuild()
+
+    def _lines_of(self, draft: UnitDraft) -> list[str]:
+        if self.session is None or self.doc is None:
+            return []
+        return draft_lines(draft, self.doc.dialect, self.session.allocator(self.doc))[0]
+
+    def _set_baseline(self) -> None:
+        self._baseline = self._lines_of(self.draft)
+
+    # --- state ---------------------------------------------------------------
+    @property
+    def dirty(self) -> bool:
+        if self.check is None or self._baseline is None:
+            return False
+        return self.check.lines != self._baseline
+
+    def times(self) -> tuple[str, str]:
+        return self.draft.start, self.draft.end
+
+    def set_time(self, which: Literal["start", "end"], text: str) -> None:
+        """Set the motion's start or end field as if typed (the video pane's marks)."""
+        if which not in ("start", "end"):
+            raise ValueError(f"which must be 'start' or 'end', not {which!r}")
+        field = self._field(("motion", which))
+        if field is not None and field.value != text:
+            field.set_quietly(text)  # the field tells field_changed, as typing does
+        else:
+            self.field_changed(("motion", which), text)
+
+    # --- rebuilding the rows -----------------------------------------------
+    def _rebuild(self, focus: Path | None = None) -> AwaitComplete:
+        self._blocks_version += 1
+        if focus is not None:
+            self._focus_path = focus
+        self._building = True
+        return AwaitComplete(self._build(self._blocks_version))
+
+    async def _build(self, version: int) -> None:
+        if self._build_lock is None:
+            self._build_lock = asyncio.Lock()
+        async with self._build_lock:
+            if version != self._blocks_version or not self.is_mounted:
+                return  # a later rebuild does the work
+            for side, box_id, objs in (("in", "#inputs", self.draft.inputs),
+                                       ("out", "#outputs", self.draft.outputs)):
+                box = self.query_one(box_id, Vertical)
+                await box.remove_children()
+                await box.mount_all(
+                    ObjectBlock(side, j, o, indexed=self.indexed, source=self._source,
+                                read_only=self.read_only)
+                    for j, o in enumerate(objs))
+            for f, value in (("label", self.draft.motion), ("start", self.draft.start),
+                             ("end", self.draft.end)):
+                w = self._field(("motion", f))
+                if w is not None:
+                    if w.value != value:
+                        w.set_quietly(value)
+                    disabled = self.read_only or (f != "label" and not self.indexed)
+                    if w.disabled != disabled:
+                        w.disabled = disabled
+                    shown = f == "label" or self.indexed
+                    if w.display != shown:
+                        w.display = shown
+            self.revalidate()
+            self._update_title()
+            self._building = False
+            if hasattr(self.app, "update_title"):
+                self.app.update_title()  # the app's title says whether edits are unsaved
+            if self._focus_path is not None:
+                w = self._field(self._focus_path)
+                self._focus_path = None
+                if w is not None:
+                    self.screen.set_focus(w)  # now, not after the keys already queued
+
+    def _field(self, path: Path) -> Widget | None:
+        for w in self.query(FieldInput):
+            if w.path == path:
+                return w
+        if len(path) == 4 and path[3] == "moved":
+            for w in self.query(MovedBox):
+                if w.path == path:
+                    return w
+        return None
+
+    def _update_title(self) -> None:
+        title = self.query_one("#editor-title", Static)
+        if self.doc is None:
+            update_if_changed(title, "No file open: ctrl+o opens one, ctrl+t creates one",
+                              fixed=True)
+            return
+        n = len(self.doc.units)
+        if self.index is None:
+            where = f"after unit {self.insert_at}" if self.insert_at else "at the top"
+            text = f"New unit ({where})"
+        else:
+            m = self.doc.units[self.index].motion if self.index < n else None
+            text = f"Unit {self.index + 1} of {n}" + (f": {m.label}" if m else "")
+        if self.read_only:
+            text += "  [read-only]"
+        elif self.dirty:
+            text += "  (edited)"
+        update_if_changed(title, text, fixed=True)
+
+    # --- the draft follows the fields ----------------------------------------
+    def _set(self, path: Path, value) -> bool:
+        d = self.draft
+        if path[0] == "motion":
+            attr = "motion" if path[1] == "label" else path[1]
+            if getattr(d, attr) == value:
+                return False
+            setattr(d, attr, value)
+            return True
+        side, j, k, field = path
+        objs = d.inputs if side == "in" else d.outputs
+        if j >= len(objs):
+            return False
+        o = objs[j]
+        if field == "label":
+            changed, o.label = o.label != value, value
+        elif field == "moved":
+            changed, o.moved = o.moved != value, bool(value)
+        else:
+            s = o.states[k]
+            attr = "label" if field == "state" else "relation"
+            changed = getattr(s, attr) != value
+            setattr(s, attr, value)
+        return changed
+
+    def field_changed(self, path: Path, value) -> None:
+        """A field's value changed (typed, pasted, or set by code such as a mark)."""
+        if self._set(path, value):
+            self.revalidate()
+            self.post_message(DraftChanged())
+
+    @on(Checkbox.Changed)
+    def _moved_changed(self, event: Checkbox.Changed) -> None:
+        if isinstance(event.checkbox, MovedBox):
+            self.field_changed(event.checkbox.path, event.value)
+
+    @on(Input.Submitted)
+    def _next_field(self, event: Input.Submitted) -> None:
+        event.stop()
+        self.screen.focus_next()
+
+    # --- checking ------------------------------------------------------------
+    def revalidate(self) -> DraftCheck | None:
+        if self.session is None or self.doc is None:
+            self.check = None
+            self._show([], [])
+            return None
+        self.check = self.session.check(self.doc, self.draft, self.index, self.insert_at)
+        self._show(self.check.diagnostics, self.check.lines)
+        return self.check
+
+    def _show(self, diags: list[Diagnostic], lines: list[str]) -> None:
+        worst: dict[tuple, str] = {}
+        for d in diags:
+            role = self.check.role_of(d) if self.check else None
+            if role is None and self.check and self.check.roles:
+                role = self.check.roles[0]
+            if role is None:
+                continue
+            sev = "error" if d.is_error else "warning"
+            if worst.get(role) != "error":
+                worst[role] = sev
+        for m in self.query(Marker):
+            m.show(worst.get(m.role))
+        box = self.query_one("#diagnostics", Static)
+        if not lines:
+            update_if_changed(box, Text("Empty unit: type its inputs, motion and outputs.",
+                                        style="dim"))
+        elif not diags:
+            update_if_changed(box, Text("✓ no problems", style="green"))
+        else:
+            t = Text()
+            for i, d in enumerate(diags):
+                if i:
+                    t.append("\n")
+                style = "bold red" if d.is_error else "yellow"
+                t.append("✗ " if d.is_error else "! ", style=style)
+                t.append(f"{d.line}:{d.col} ", style="dim")
+                t.append(d.code, style=style)
+                t.append(f" {d.message}")
+            update_if_changed(box, t)
+        raw = self.query_one("#raw", Static)
+        update_if_changed(raw, Text("\n".join(_expand(line) for line in lines), style="dim",
+                                    no_wrap=True, overflow="ellipsis") if lines else "")
+        if self.is_mounted:
+            self._update_title()
+
+    # --- where the cursor is ----------------------------------------------------
+    def _focused_path(self) -> Path | None:
+        w = self.screen.focused if self.is_mounted else None
+        return getattr(w, "path", None) if w is not None and w in self.query("*") else None
+
+    def _focused_object(self) -> tuple[str, int, int | None] | None:
+        p = self._focused_path()
+        if p is None or p[0] == "motion":
+            return None
+        return p[0], p[1], p[2]
+
+    def _objs(self, side: str) -> list[ObjectDraft]:
+        return self.draft.inputs if side == "in" else self.draft.outputs
+
+    async def _structure_changed(self, focus: Path | None) -> None:
+        self.post_message(DraftChanged())
+        await self._rebuild(focus)
+
+    # --- actions -------------------------------------------------------------
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        edits = {"add_object", "add_state", "duplicate_object", "remove_row", "toggle_moved"}
+        return not (self.read_only and action in edits)
+
+    async def action_add_object(self, side: str) -> None:
+        objs = self._objs(side)
+        at = len(objs)
+        where = self._focused_object()
+        if where is not None and where[0] == side:
+            at = where[1] + 1
+        objs.insert(at, ObjectDraft(states=[StateDraft()]))
+        await self._structure_changed((side, at, None, "label"))
+
+    async def action_add_state(self) -> None:
+        where = self._focused_object()
+        if where is None:
+            self.notify("Put the cursor on an object first", severity="warning")
+            return
+        side, j, k = where
+        states = self._objs(side)[j].states
+        at = len(states) if k is None else k + 1
+        states.insert(at, StateDraft())
+        await self._structure_changed((side, j, at, "state"))
+
+    async def action_duplicate_object(self) -> None:
+        where = self._focused_object()
+        if where is None:
+            self.notify("Put the cursor on an object first", severity="warning")
+            return
+        side, j, _ = where
+        copy = self._objs(side)[j].copy()
+        copy.like = None
+        for s in copy.states:
+            s.like = None
+        if side == "in":  # an input usually reappears as an output, in a new state
+            self.draft.outputs.append(copy)
+            await self._structure_changed(("out", len(self.draft.outputs) - 1, None, "label"))
+        else:
+            self.draft.outputs.insert(j + 1, copy)
+            await self._structure_changed(("out", j + 1, None, "label"))
+
+    async def action_remove_row(self) -> None:
+        where = self._focused_object()
+        if where is None:
+            return
+        side, j, k = where
+        objs = self._objs(side)
+        if k is not None:
+            del objs[j].states[k]
+            focus = (side, j, k - 1, "state") if k > 0 else (side, j, None, "label")
+        else:
+            del objs[j]
+            if not objs:
+                objs.append(ObjectDraft(states=[StateDraft()]))
+            focus = (side, max(0, j - 1), None, "label")
+        await self._structure_changed(focus)
+
+    def action_toggle_moved(self) -> None:
+        where = self._focused_object()
+        if where is None or not self.indexed:
+            return
+        side, j, _ = where
+        o = self._objs(side)[j]
+        box = self._field((side, j, None, "moved"))
+        if isinstance(box, MovedBox):
+            box.value = not o.moved  # posts Changed, which updates the draft
+
+    def chain_from(self, prev_i: int) -> AwaitComplete:
+        """A new unit after unit ``prev_i`` whose inputs are its outputs."""
+        assert self.doc is not None
+        draft = chain_draft(self.doc.units[prev_i])
+        draft.outputs = [ObjectDraft(states=[StateDraft()])]
+        self.post_message(DraftChanged())
+        return self.new_unit(prev_i + 1, draft, focus=("motion", "label"))
+
+    def previous_index(self) -> int | None:
+        """The unit a chained unit follows: the one edited, or the one before a new unit."""
+        if self.doc is None or not self.doc.units:
+            return None
+        if self.index is not None:
+            return self.index
+        at = self.insert_at if self.insert_at is not None else len(self.doc.units)
+        return at - 1 if at > 0 else None
+
+    async def action_revert(self) -> None:
+        self.post_message(DraftChanged())
+        if self.index is not None and self.doc is not None and self.index < len(self.doc.units):
+            await self.load_unit(self.index)
+        else:
+            await self.new_unit(self.insert_at)
+
+    def first_path(self) -> Path:
+        return ("in", 0, None, "label") if self.draft.inputs else ("motion", "label")
+
+    def focus_first(self) -> None:
+        if self._building:  # rows are being mounted: focus when they are
+            self._focus_path = self._focus_path or self.first_path()
+            return
+        fields = [w for w in self.query(FieldInput) if not w.disabled and w.display]
+        if fields:
+            self.screen.set_focus(fields[0])
+        else:
+            self.focus()

@@ -1,0 +1,14 @@
+"""The video pane's key bindings: the ``Video`` group of :mod:`foon_tui.tui.keymap`.
+
+They live with every other key of the app (so ``foon tui --keys``, the help screen
+and ``[keys]`` in foon.toml know them); this module names the commands they run.
+"""
+
+from __future__ import annotations
+
+from ...keymap import VIDEO
+
+# The commands the actions name, e.g. "seek" for video('seek', -1).
+COMMANDS = frozenset(spec.action.split("'")[1] for spec in VIDEO)
+
+__all__ = ["COMMANDS", "VIDEO"]

@@ -1,0 +1,513 @@
+"""The video pane: the player's clock and state, transport, marks, and the log.
+
+mpv plays in its own window; this pane shows the current time and duration (always),
+the speed, whether the player is connected, the span being looped, and under that
+the timestamp log with the cue at the playhead highlighted. The keys are bound on
+the app (:mod:`.keys`, :class:`.actions.VideoActions`) and land in :meth:`VideoPane.command`.
+
+Marks go to a :class:`MarkTarget`, which the app provides (the unit editor), so the
+pane does not know about documents: it asks the target for the unit's current
+start and end and for the file's time syntax, computes the mark with
+:func:`foon_tui.video.marking.make_mark` and hands the text back.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+from collections.abc import Awaitable, Iterable, Sequence
+from pathlib import Path
+from typing import Any, Literal, Protocol
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.css.query import NoMatches
+from textual.widget import Widget
+from textual.widgets import Static
+
+from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
+from ....video.timelog import TimelogError, append_mark, format_time, marks_path_for
+from ....times import Reading, TimeFormat
+from ....video.controller import (
+    LOG_SUFFIXES_IN_LOG_DIRS,
+    PlayerState,
+    VideoController,
+    VideoError,
+    VideoSettings,
+    find_timelog,
+    find_video,
+    list_media,
+    list_videos,
+)
+from .picker import MediaPicker
+from .timelog_view import TimelogView
+
+
+class MarkTarget(Protocol):
+    """Where marks go: the unit being edited."""
+
+    def times(self) -> tuple[str, str]:
+        """The unit's start and end as they stand in the editor."""
+        ...
+
+    def set_time(self, which: Literal["start", "end"], text: str) -> None:
+        """Put a mark into the unit; may raise MarkRefused (e.g. a read-only file)."""
+        ...
+
+    def time_format(self) -> TimeFormat: ...
+
+    def time_reading(self) -> Reading: ...
+
+    def describe(self) -> str:
+        """How the marks log names the unit, e.g. ``unit 3 (pour)``."""
+        ...
+
+
+def clock(seconds: float | None) -> str:
+    return format_time(seconds) if seconds is not None and seconds >= 0 else "-:--.--"
+
+
+class Timeline(Widget):
+    """A one-line bar: the playhead within the video, and the looped span."""
+
+    DEFAULT_CSS = """
+    Timeline { height: 1; }
+    """
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self.state = PlayerState()
+
+    def show(self, state: PlayerState) -> None:
+        self.state = state
+        self.refresh()
+
+    def render(self) -> Text:
+        width = max(1, self.size.width)
+        state = self.state
+        duration, pos = state.duration, state.time_pos
+        if not duration or pos is None:
+            return Text("─" * width, style="dim")
+        cells = []
+        head = min(width - 1, int(pos / duration * width))
+        loop = state.loop
+        for x in range(width):
+            t = (x + 0.5) / width * duration
+            inside = loop is not None and loop[0] <= t <= loop[1]
+            if x == head:
+                cells.append(("●", "bold"))
+            elif x < head:
+                cells.append(("━", "green" if inside else "cyan"))
+            else:
+                cells.append(("─", "green" if inside else "dim"))
+        return Text.assemble(*cells)
+
+
+_STATUS_STYLE = {
+    "connected": ("●", "green"),
+    "starting": ("◌", "yellow"),
+    "reconnecting": ("◌", "yellow"),
+    "exited": ("○", "yellow"),
+    "not-installed": ("✗", "red"),
+    "error": ("✗", "red"),
+    "off": ("○", "dim"),
+}
+
+
+class VideoPane(Vertical):
+    """Clock, transport and marks for one mpv, and the timestamp log under them."""
+
+    HELP = """\
+**Video.** mpv plays in its own window; this pane shows its clock.
+**alt+w** / **alt+e** set the unit's motion start / end to the playhead (less the
+reaction offset from `foon.toml`), in the file's own time syntax.
+**alt+k** plays or pauses, **alt+j/l** seek 1 s, **alt+shift+j/l** 5 s,
+**alt+y** / **alt+u** step a frame back / forward, **alt+z/c** slower/faster,
+**alt+g** goes to the unit's start, **alt+a** loops the unit's span.
+"""
+
+    DEFAULT_CSS = """
+    VideoPane { height: auto; }
+    VideoPane > #video-status { height: 1; padding: 0 1; }
+    VideoPane > #video-message { height: auto; max-height: 4; padding: 0 1; }
+    VideoPane > #video-timeline { margin: 0 1; }
+    VideoPane > #video-log-title { height: 1; padding: 0 1; background: $boost; }
+    VideoPane > TimelogView { height: 8; }
+    VideoPane.-no-log > #video-log-title, VideoPane.-no-log > TimelogView { display: none; }
+    """
+
+    def __init__(
+        self,
+        settings: VideoSettings | None = None,
+        *,
+        root: Path | None = None,
+        video_dirs: Sequence[Path] = (),
+        log_dirs: Sequence[Path] = (),
+        target: MarkTarget | None = None,
+        headless: bool = False,
+        autostart: bool | None = None,
+        poll_interval: float = 0.5,
+        id: str | None = "video",
+        classes: str | None = None,
+    ) -> None:
+        super().__init__(id=id, classes=classes)
+        self.settings = settings or VideoSettings()
+        self.root = (root or Path.cwd()).resolve()
+        self.video_dirs = list(video_dirs)
+        self.log_dirs = list(log_dirs)
+        self.target = target
+        # By default mpv starts when there is a video to play (or a key asks for it);
+        # an mpv to attach to is connected to at once, to show whether it is there.
+        self.autostart = self.settings.mpv_socket is not None if autostart is None else autostart
+        self.poll_interval = poll_interval
+        self.controller = VideoController(
+            self.settings, root=self.root, headless=headless, on_change=self._state_changed
+        )
+        self.state = self.controller.state
+        self.video: Path | None = None
+        self.timelog: Path | None = None
+        self.subgraph: Path | None = None
+        self._chosen_video: dict[Path | None, Path] = {}
+        self._chosen_log: dict[Path | None, Path] = {}
+        self._log_info = ""
+        self._tasks: set[asyncio.Task[Any]] = set()
+        self._closing = False
+
+    def compose(self) -> ComposeResult:
+        yield Static("", id="video-status")
+        yield Static("", id="video-message")
+        yield Timeline(id="video-timeline")
+        yield Static("", id="video-log-title")
+        yield TimelogView(id="timelog", poll_interval=self.poll_interval)
+
+    @property
+    def timelog_view(self) -> TimelogView:
+        return self.query_one(TimelogView)
+
+    def fit(self, screen_height: int) -> None:
+        """Give the log a quarter of the screen: 3 rows at 24 lines, up to 10 on tall ones."""
+        rows = max(3, min(10, screen_height // 4 - 3))
+        self.timelog_view.styles.height = rows
+
+    def on_mount(self) -> None:
+        self.set_class(self.timelog is None, "-no-log")
+        if self.timelog is not None:  # chosen before the pane was mounted
+            self.timelog_view.load(self.timelog)
+        if self.video is not None:
+            self.state = self.controller.probe()
+        self._render_status()
+        self._render_log_title()
+        if self.autostart or (self.video is not None and self.state.status != "not-installed"):
+            self._spawn(self._start(), "starting mpv")
+
+    async def _start(self) -> None:
+        await self.controller.start()
+        if self.video is not None:
+            await self.controller.open(self.video)
+
+    async def on_unmount(self) -> None:
+        await self.shutdown()
+
+    async def shutdown(self) -> None:
+        """Stop mpv (ours) and the client; the app calls this on exit too."""
+        self._closing = True
+        for task in list(self._tasks):
+            task.cancel()
+        await self.controller.stop()
+
+    # ------------------------------------------------------------------ which files
+
+    def show_for(self, subgraph: Path | None, sources: Iterable[str] = ()) -> None:
+        """Find and load the video and log for a subgraph file (its ``# Source:`` values)."""
+        self.subgraph = subgraph.resolve() if subgraph is not None else None
+        video = self._chosen_video.get(self.subgraph) or find_video(
+            sources=list(sources),
+            subgraph_path=self.subgraph,
+            root=self.root,
+            video_dirs=self.video_dirs,
+            settings=self.settings,
+        )
+        self._use_video(video)
+
+    def _use_video(self, video: Path | None) -> None:
+        log = self._chosen_log.get(self.subgraph) or find_timelog(
+            video, root=self.root, log_dirs=self.log_dirs, settings=self.settings
+        )
+        if log != self.timelog:
+            self.timelog = log
+            if self.is_mounted:
+                self.set_class(log is None, "-no-log")  # no log: just the clock, saves rows
+                self.timelog_view.load(log)
+                self._log_info = ""
+                self._render_log_title()
+        if video == self.video:
+            return
+        self.video = video
+        if not self.is_mounted:
+            return  # on_mount opens it
+        if video is not None:
+            # Only now, with something to play, is a missing mpv worth a message.
+            self.state = self.controller.probe()
+        self._render_status()
+        if video is not None and self.state.status != "not-installed":
+            self._spawn(self.controller.open(video), f"opening {video.name}")
+
+    def choose_video(self, path: Path | None) -> None:
+        if path is None:
+            return
+        self._chosen_video[self.subgraph] = path.resolve()
+        self._use_video(path.resolve())
+
+    def choose_log(self, path: Path | None) -> None:
+        if path is None:
+            return
+        self._chosen_log[self.subgraph] = path.resolve()
+        self._use_video(self.video)
+
+    def pick_video(self) -> None:
+        folders = [*self.video_dirs, self.root]
+        if self.subgraph is not None:
+            folders.append(self.subgraph.parent)
+        title = "Choose the video for " + (self.subgraph.name if self.subgraph else "this file")
+        self.app.push_screen(
+            MediaPicker(title, list_videos(folders), root=self.root, current=self.video),
+            self.choose_video,
+        )
+
+    def pick_log(self) -> None:
+        folders = [*self.log_dirs]
+        if self.video is not None:
+            folders.append(self.video.parent)
+        files = list_media(folders, LOG_SUFFIXES_IN_LOG_DIRS)
+        self.app.push_screen(
+            MediaPicker("Choose the timestamp log", files, root=self.root,
+                        current=self.timelog),
+            self.choose_log,
+        )
+
+    # ------------------------------------------------------------------ the player's state
+
+    def _state_changed(self, state: PlayerState) -> None:
+        self.state = state
+        if not self.is_mounted or self._closing:
+            return
+        try:
+            self._render_status()
+            self.query_one(Timeline).show(state)
+            self.timelog_view.set_playhead(state.time_pos)
+        except NoMatches:
+            pass  # being taken down
+
+    def _render_status(self) -> None:
+        state = self.state
+        line = Text(no_wrap=True, overflow="ellipsis")
+        # Words, not ⏸/▶: emoji-capable symbols are two cells wide in some terminals.
+        if state.paused is False:
+            line.append("playing ", style="bold green")
+        else:
+            line.append("paused  ", style="dim")
+        line.append(clock(state.time_pos), style="bold")
+        line.append(" / ")
+        line.append(clock(state.duration))
+        line.append(f"  {state.speed:g}×", style="bold" if state.speed != 1 else "dim")
+        if state.loop is not None:
+            line.append(f"  ⟲ {clock(state.loop[0])}–{clock(state.loop[1])}", style="green")
+        mark, style = _STATUS_STYLE.get(state.status, ("?", "dim"))
+        line.append(f"  {mark} ", style=style)
+        line.append(self._video_name(), style="bold" if state.loaded else "dim")
+        if self.video is None and not state.loaded:
+            line.append(" (alt+shift+v chooses one)", style="dim")
+        offset = self.settings.reaction_offset_ms
+        if offset:
+            line.append(f"  offset {offset} ms", style="dim")
+        self.query_one("#video-status", Static).update(line)
+        message = self.query_one("#video-message", Static)
+        problem = state.status in ("not-installed", "error", "exited", "reconnecting", "starting")
+        message.display = problem
+        message.update(Text(state.message, style=style) if problem else "")
+
+    def _video_name(self) -> str:
+        if self.state.loaded:
+            return Path(self.state.loaded).name
+        if self.video is not None:
+            return self.video.name + " (not loaded)"
+        return "no video"
+
+    def _render_log_title(self) -> None:
+        title = Text(no_wrap=True, overflow="ellipsis")
+        title.append("Log ", style="bold")
+        if self.timelog is None:
+            title.append("none", style="dim")
+        else:
+            try:
+                shown = self.timelog.relative_to(self.root).as_posix()
+            except ValueError:
+                shown = str(self.timelog)
+            title.append(shown)
+        if self._log_info:
+            title.append(f"  {self._log_info}", style="dim")
+        self.query_one("#video-log-title", Static).update(title)
+
+    @on(TimelogView.Loaded)
+    def _log_loaded(self, event: TimelogView.Loaded) -> None:
+        event.stop()
+        info = f"{event.count} cue{'s' if event.count != 1 else ''}"
+        if event.errors:
+            info += f" · {len(event.errors)} bad line(s), e.g. {event.errors[-1]}"
+        self._log_info = info
+        self._render_log_title()
+
+    @on(TimelogView.CueSelected)
+    def _cue_selected(self, event: TimelogView.CueSelected) -> None:
+        event.stop()
+        self._spawn(self.controller.seek_to(event.cue.start), "seeking")
+
+    # ------------------------------------------------------------------ commands
+
+    def command(self, name: str, *args: Any) -> None:
+        """Run one video command (the keys' actions) without blocking the UI."""
+        handler = getattr(self, f"_do_{name}", None)
+        if handler is None:
+            raise ValueError(f"unknown video command {name!r}")
+        result = handler(*args)
+        if asyncio.iscoroutine(result):
+            self._spawn(result, name.replace("_", " "))
+
+    def _spawn(self, coro: Awaitable[Any], what: str) -> asyncio.Task[Any]:
+        async def guarded() -> Any:
+            try:
+                return await coro
+            except (VideoError, MarkRefused, TimelogError) as exc:
+                self.notify(str(exc), severity="warning", timeout=6)
+            except ValueError as exc:
+                self.notify(f"{what}: {exc}", severity="warning", timeout=6)
+            return None
+
+        task = asyncio.create_task(guarded(), name=f"video: {what}")
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+        return task
+
+    async def wait_idle(self) -> None:
+        """Wait until every command sent so far has finished (for tests)."""
+        while self._tasks:
+            await asyncio.gather(*list(self._tasks), return_exceptions=True)
+
+    # transport
+    async def _do_toggle_pause(self) -> None:
+        await self.controller.toggle_pause()
+
+    async def _do_seek(self, seconds: float) -> None:
+        await self.controller.seek(float(seconds))
+
+    async def _do_frame_back(self) -> None:
+        await self.controller.frame_back_step()
+
+    async def _do_frame_forward(self) -> None:
+        await self.controller.frame_step()
+
+    async def _do_slower(self) -> None:
+        await self.controller.slower()
+
+    async def _do_faster(self) -> None:
+        await self.controller.faster()
+
+    async def _do_normal_speed(self) -> None:
+        await self.controller.normal_speed()
+
+    # the unit's span
+    def _need_target(self) -> MarkTarget:
+        if self.target is None:
+            raise MarkRefused("no unit to mark: open a file and a unit first")
+        return self.target
+
+    async def _do_goto_start(self) -> None:
+        target = self._need_target()
+        start, _end = target.times()
+        await self.controller.seek_to(check_start(start, target.time_reading()))
+
+    async def _do_play_unit(self) -> None:
+        target = self._need_target()
+        a, b = check_span(*target.times(), target.time_reading())
+        loop = self.state.loop
+        if loop is not None and abs(loop[0] - a) < 1e-3 and abs(loop[1] - b) < 1e-3:
+            await self.controller.clear_span()
+            if not self.state.paused:
+                await self.controller.toggle_pause()
+            self.notify("Stopped playing the unit's span", timeout=2)
+            return
+        await self.controller.play_span(a, b)
+        self.notify(f"Playing {clock(a)}–{clock(b)} in a loop; alt+a again stops", timeout=3)
+
+    # marks
+    async def _do_mark_start(self) -> None:
+        await self.mark("start")
+
+    async def _do_mark_end(self) -> None:
+        await self.mark("end")
+
+    async def mark(self, which: Literal["start", "end"]) -> str:
+        """Set the target's start or end from the playhead; returns the text written."""
+        target = self._need_target()
+        playhead = await self.controller.playhead()
+        start, end = target.times()
+        offset = self.settings.reaction_offset_ms
+        mark = make_mark(which, playhead, offset_ms=offset, fmt=target.time_format(),
+                         reading=target.time_reading(), start=start, end=end)
+        target.set_time(which, mark.text)
+        self.notify(f"Marked {mark.describe(offset)}", timeout=2)
+        assert playhead is not None
+        await self._log_mark(mark_seconds(playhead, offset),
+                             f"{target.describe()} {which} {mark.text}")
+        return mark.text
+
+    async def _do_note(self) -> None:
+        playhead = await self.controller.playhead()
+        if playhead is None:
+            raise MarkRefused("the player has no playhead position yet: load a video first")
+        seconds = mark_seconds(playhead, self.settings.reaction_offset_ms)
+        what = self.target.describe() if self.target is not None else ""
+        if not await self._log_mark(seconds, f"note {what}".strip(), force=True):
+            raise MarkRefused("no video, so no marks log to write to")
+        self.notify(f"Noted {clock(seconds)} in the marks log", timeout=2)
+
+    def marks_log(self) -> Path | None:
+        """The marks log beside the video (the one loaded in mpv when we chose none)."""
+        video = self.video or (Path(self.state.loaded) if self.state.loaded else None)
+        if video is None or "://" in os.fspath(video):
+            return None
+        return marks_path_for(video)
+
+    async def _log_mark(self, seconds: float, text: str, *, force: bool = False) -> bool:
+        if not (self.settings.marks_log or force):
+            return False
+        path = self.marks_log()
+        if path is None:
+            return False
+        try:
+            await asyncio.to_thread(append_mark, path, seconds, text)
+        except TimelogError as exc:
+            self.notify(str(exc), severity="error", timeout=8)
+            return False
+        return True
+
+    # panes and files
+    def _do_focus_log(self) -> None:
+        if not self.display or (self.parent is not None and not self.parent.display):
+            self._do_toggle_pane()
+        self.timelog_view.focus()
+
+    def _do_toggle_pane(self) -> None:
+        toggle = getattr(self.app, "action_toggle_pane", None)
+        if toggle is not None and self.parent is not None and self.parent.id == "video-pane":
+            toggle("video")
+        else:
+            self.display = not self.display
+
+    def _do_choose_video(self) -> None:
+        self.pick_video()
+
+    def _do_choose_log(self) -> None:
+        self.pick_log()

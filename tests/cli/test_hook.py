@@ -1,0 +1,196 @@
+"""The pre-commit hook: its file pattern, its entry point, and a real `pre-commit try-repo`."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from foon_tui.cli.hook import files_of, main
+
+REPO = Path(__file__).resolve().parents[2]
+GOOD = "O1\tbowl\t0\nS1\tempty\nM1\tpour\t0:01\t0:05\nO1\tbowl\t0\nS2\tfull\n//\n"
+BAD = GOOD.replace("0:01\t0:05", "0:09\t0:05")
+
+
+def hook() -> dict:
+    hooks = yaml.safe_load((REPO / ".pre-commit-hooks.yaml").read_text())
+    (h,) = [h for h in hooks if h["id"] == "foon-validate"]
+    return h
+
+
+def test_manifest_declares_the_hook():
+    h = hook()
+    assert h["language"] == "python"
+    assert h["types"] == ["text"]
+    assert h["entry"].split()[-1] == "foon_tui.cli.hook"
+    assert h["name"] and h["description"]
+
+
+@pytest.mark.parametrize("path", [
+    "subgraphs/FOON-111/0001-whipped_cream.txt",
+    "subgraphs/new-recipe.txt",
+    "data/Subgraphs/Pancake.TXT",
+    "foon-data/universal/FOON.txt",
+    "FOON.txt",
+    "universal/my_foon.txt",
+    "my-foon/nested/deeper/recipe.txt",
+    "recipes/cake.foon",
+    "cake.foon",
+    "recipes/cake.foon.json",
+])
+def test_files_pattern_matches_foon_files(path):
+    assert re.search(hook()["files"], path), path
+
+
+@pytest.mark.parametrize("path", [
+    "subgraphs/motion.txt",
+    "foon-data/universal/motion.txt",
+    "universal/foon/motions.txt",
+    "foon-data/universal/utensils.txt",
+    "requirements.txt",
+    "foon/requirements-dev.txt",
+    "subgraphs/README.txt",
+    "subgraphs/LICENSE.txt",
+    "subgraphs/notes.txt",
+    "foon/CMakeLists.txt",
+    "notes.txt",
+    "docs/howto.txt",
+    "src/main.py",
+    "subgraphs/recipe.md",
+    "subgraphs/recipe.txt.bak",
+    "universal/kitchen.json",
+    "universal/goal_nodes.json",
+    "universal/FOON.json",
+])
+def test_files_pattern_skips_other_files(path):
+    assert not re.search(hook()["files"], path), path
+
+
+def test_main_validates_the_files_it_is_given(tmp_path, capsys):
+    (tmp_path / "good.txt").write_text(GOOD)
+    (tmp_path / "bad.txt").write_text(BAD)
+    assert main([str(tmp_path / "good.txt")]) == 0
+    assert main([str(tmp_path / "good.txt"), str(tmp_path / "bad.txt")]) == 1
+    assert "bad.txt:3:14: FOON402" in capsys.readouterr().out
+    assert main([]) == 0  # nothing staged that matches
+    assert main(["--strict", "--format", "github"]) == 0
+
+
+def test_files_of_skips_options_and_their_values():
+    assert files_of(["--strict", "--universal", "u/FOON.txt", "a.txt", "--format=json",
+                     "--select", "time", "b.txt"]) == ["a.txt", "b.txt"]
+    assert files_of(["--", "--odd.txt"]) == ["--odd.txt"]
+
+
+# --- end to end: pre-commit installs the hook from this repository and runs it ------------
+
+def _need(what: str, ok: bool) -> None:
+    if not ok:
+        reason = f"{what} is not available"
+        if os.environ.get("CI") == "true":
+            pytest.fail(reason)
+        pytest.skip(reason)
+
+
+def _pre_commit() -> list[str]:
+    try:
+        import pre_commit  # noqa: F401
+    except ImportError:
+        exe = shutil.which("pre-commit")
+        _need("pre-commit (pip install pre-commit)", exe is not None)
+        return [exe]
+    return [sys.executable, "-m", "pre_commit"]
+
+
+GIT_ENV = {
+    "GIT_AUTHOR_NAME": "test", "GIT_AUTHOR_EMAIL": "test@example.invalid",
+    "GIT_COMMITTER_NAME": "test", "GIT_COMMITTER_EMAIL": "test@example.invalid",
+    "GIT_CONFIG_NOSYSTEM": "1", "GIT_CONFIG_GLOBAL": os.devnull,  # no signing, no user hooks
+}
+
+
+def _git(cwd: Path, *args: str, env: dict) -> str:
+    return subprocess.run(["git", "-c", "commit.gpgsign=false", "-c", "init.defaultBranch=main",
+                           *args], cwd=cwd, env=env, check=True, capture_output=True,
+                          text=True).stdout
+
+
+def _working_tree(repo: Path, env: dict) -> list[str]:
+    """The files of the working tree, committed or not (ignored ones left out)."""
+    try:
+        out = _git(repo, "ls-files", "-z", "--cached", "--others", "--exclude-standard",
+                   env=env)
+        return sorted({p for p in out.split("\0") if p and (repo / p).is_file()})
+    except subprocess.CalledProcessError:  # not a git checkout: take the package files
+        names = ["pyproject.toml", "README.md", ".pre-commit-hooks.yaml"]
+        names += [str(p.relative_to(repo)) for p in (repo / "foon_tui").rglob("*")
+                  if p.is_file() and "__pycache__" not in p.parts]
+        return [n for n in names if (repo / n).is_file()]
+
+
+@pytest.fixture(scope="session")
+def hook_repo(tmp_path_factory) -> tuple[Path, dict]:
+    """A committed copy of this working tree: try-repo on a dirty repository only takes
+    tracked changes, so files not yet committed here would be missing."""
+    _need("git", shutil.which("git") is not None)
+    base = tmp_path_factory.mktemp("pre-commit")
+    # try-repo installs into a store of its own; PRE_COMMIT_HOME keeps its log out of ~.
+    env = dict(os.environ, **GIT_ENV, PRE_COMMIT_HOME=str(base / "home"))
+    env.pop("GIT_DIR", None)
+    env.pop("GIT_WORK_TREE", None)
+    copy = base / "hook-repo"
+    for name in _working_tree(REPO, env):
+        target = copy / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(REPO / name, target)
+    _git(copy, "init", "-q", env=env)
+    _git(copy, "add", "-A", env=env)
+    _git(copy, "commit", "-q", "-m", "hook under test", env=env)
+    return copy, env
+
+
+@pytest.fixture
+def project(tmp_path, hook_repo) -> Path:
+    _, env = hook_repo
+    work = tmp_path / "project"
+    (work / "subgraphs").mkdir(parents=True)
+    (work / "subgraphs" / "good.txt").write_text(GOOD)
+    (work / "subgraphs" / "bad.txt").write_text(BAD)
+    (work / "subgraphs" / "motion.txt").write_text("pour\t0.9\n")
+    _git(work, "init", "-q", env=env)
+    _git(work, "add", "-A", env=env)
+    return work
+
+
+def _try_repo(project: Path, hook_repo: tuple[Path, dict], *files: str):
+    repo, env = hook_repo
+    cmd = [*_pre_commit(), "try-repo", str(repo), "foon-validate", "--files", *files]
+    return subprocess.run(cmd, cwd=project, env=env, capture_output=True, text=True,
+                          timeout=900, check=False)
+
+
+@pytest.mark.slow
+def test_pre_commit_try_repo_fails_on_the_broken_file(project, hook_repo):
+    proc = _try_repo(project, hook_repo, "subgraphs/good.txt", "subgraphs/bad.txt",
+                     "subgraphs/motion.txt")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 1, out
+    assert "Failed" in out
+    assert "subgraphs/bad.txt:3:14: FOON402 end 0:05 is before start 0:09" in out
+    assert "good.txt:" not in out and "motion.txt:" not in out
+    assert "Found 1 problem (1 error, 0 warnings) in 1 of 2 files." in out
+
+
+@pytest.mark.slow
+def test_pre_commit_try_repo_passes_on_the_good_file(project, hook_repo):
+    proc = _try_repo(project, hook_repo, "subgraphs/good.txt", "subgraphs/motion.txt")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out
+    assert "Passed" in out

@@ -1,0 +1,246 @@
+"""End to end in a real terminal: `foon tui` inside tmux, driven by send-keys.
+
+Adds a unit through the keyboard, saves it and checks the file; then edits,
+kills the app with SIGKILL and checks that the next start offers the journal
+back; then marks a unit's motion against a real mpv and checks the saved file.
+Needs tmux (and mpv, ffmpeg for the last; CI installs them); skipped without
+them, failed under CI=true.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shlex
+import signal
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.app import demo_copy
+
+pytestmark = [pytest.mark.tmux, pytest.mark.slow]
+
+EGGS = "subgraphs/scrambled_eggs.txt"
+
+
+class Tmux:
+    def __init__(self, tmux: str, root, env: dict[str, str], width: int = 100,
+                 height: int = 30) -> None:
+        self.tmux = tmux
+        self.root = root
+        self.env = env
+        self.size = (width, height)
+        self.name = f"foon-e2e-{uuid.uuid4().hex[:8]}"
+        self.socket = f"foon-e2e-{os.getpid()}"  # a private tmux server
+
+    def run(self, *args: str, check: bool = True) -> str:
+        out = subprocess.run([self.tmux, "-L", self.socket, *args], capture_output=True,
+                             text=True, env=self.env, timeout=30, check=False)
+        if check and out.returncode != 0:
+            raise AssertionError(f"tmux {' '.join(args)}: {out.stderr}")
+        return out.stdout
+
+    def start(self) -> None:
+        cmd = (f"cd {shlex.quote(str(self.root))} && exec {shlex.quote(sys.executable)} "
+               f"-m foon_tui tui {shlex.quote(str(self.root))}")
+        w, h = self.size
+        self.run("new-session", "-d", "-s", self.name, "-x", str(w), "-y", str(h), cmd)
+        self.socket_path = self.run("display-message", "-p", "#{socket_path}").strip()
+
+    def pid(self) -> int:
+        return int(self.run("list-panes", "-t", self.name, "-F", "#{pane_pid}").split()[0])
+
+    def keys(self, *keys: str) -> None:
+        for k in keys:
+            self.run("send-keys", "-t", self.name, k)
+            time.sleep(0.15)
+
+    def type(self, text: str) -> None:
+        self.run("send-keys", "-t", self.name, "-l", text)
+        time.sleep(0.3)
+
+    def screen(self) -> str:
+        return self.run("capture-pane", "-t", self.name, "-p", check=False)
+
+    def wait_for(self, needle: str, timeout: float = 30.0) -> str:
+        end = time.monotonic() + timeout
+        text = ""
+        while time.monotonic() < end:
+            text = self.screen()
+            if needle in text:
+                return text
+            time.sleep(0.2)
+        raise AssertionError(f"{needle!r} not on screen after {timeout}s:\n{text}")
+
+    def wait_gone(self, needle: str, timeout: float = 30.0) -> str:
+        end = time.monotonic() + timeout
+        text = self.screen()
+        while needle in text and time.monotonic() < end:
+            time.sleep(0.2)
+            text = self.screen()
+        assert needle not in text, f"{needle!r} still on screen:\n{text}"
+        return text
+
+    def alive(self) -> bool:
+        return self.name in self.run("list-sessions", "-F", "#{session_name}", check=False)
+
+    def close(self) -> None:
+        self.run("kill-server", check=False)
+        path = getattr(self, "socket_path", "")
+        if path and os.path.basename(path) == self.socket:
+            with contextlib.suppress(OSError):
+                os.unlink(path)  # tmux leaves the socket file behind
+
+
+def wait_file(path, needle: str, timeout: float = 20.0) -> str:
+    end = time.monotonic() + timeout
+    text = ""
+    while time.monotonic() < end:
+        text = path.read_text()
+        if needle in text:
+            return text
+        time.sleep(0.2)
+    raise AssertionError(f"{needle!r} not in {path} after {timeout}s:\n{text}")
+
+
+@pytest.fixture
+def session(tmp_path):
+    tmux = require_binary("tmux")
+    root = demo_copy(tmp_path)
+    env = {**os.environ, "XDG_DATA_HOME": str(tmp_path / "xdg"),
+           "XDG_STATE_HOME": str(tmp_path / "xdg-state"), "TERM": "xterm-256color",
+           "COLORTERM": "truecolor"}
+    t = Tmux(tmux, root, env)
+    yield t
+    t.close()
+
+
+def test_add_a_unit_and_save_in_a_real_terminal(session):
+    t = session
+    t.start()
+    t.wait_for("Unit 1 of 4")
+    t.keys("C-o")
+    t.wait_for("Open a subgraph file")
+    t.type("scram")
+    t.keys("Enter")
+    t.wait_for("scrambled_eggs.txt")
+    t.keys("F2", "End")
+    t.keys("M-p")  # a new unit from the last unit's outputs
+    t.wait_for("New unit")
+    t.type("spri")
+    t.wait_for("sprinkle")  # the suggestion list
+    t.keys("Tab", "Tab")
+    t.type("2:28")
+    t.keys("Tab")
+    t.type("2:3x")
+    t.wait_for("FOON401")  # the error, inline
+    t.keys("BSpace")
+    t.type("5")
+    t.wait_gone("FOON401")
+    t.keys("M-o")  # an output object
+    t.type("egg")
+    t.keys("Escape", "Tab", "Tab")
+    t.type("garnished")
+    t.wait_for("no problems")
+    t.keys("C-s")
+    text = wait_file(t.root / EGGS, "sprinkle")
+    assert "M14\tsprinkle\t2:28\t2:35\n" in text
+    assert "O1\tegg\t0\nS14\tgarnished\n//\n" in text
+    t.wait_for("Saved subgraphs/scrambled_eggs.txt")  # the notice
+    t.keys("C-g")  # the universal pane, hidden below 120 columns
+    t.wait_for("20 units")
+    t.keys("C-q")
+    end = time.monotonic() + 10
+    while t.alive() and time.monotonic() < end:
+        time.sleep(0.2)
+    assert not t.alive()
+
+
+def test_kill_9_and_restore_from_the_journal(session):
+    t = session
+    path = t.root / "subgraphs/green_tea.txt"
+    before = path.read_text()
+    t.start()
+    t.wait_for("Unit 1 of 4")
+    t.keys("F2", "Delete")  # delete the first unit: an unsaved edit
+    t.wait_for("3 units")
+    time.sleep(0.5)
+    os.kill(t.pid(), signal.SIGKILL)
+    end = time.monotonic() + 10
+    while t.alive() and time.monotonic() < end:
+        time.sleep(0.2)
+    assert path.read_text() == before  # nothing was saved
+    t.start()
+    t.wait_for("Restore unsaved edits?")
+    t.keys("Enter")
+    t.wait_for("3 units")
+    t.keys("C-s")
+    text = wait_file(t.root / "subgraphs/green_tea.txt", "M12\tboil")
+    assert "fill" not in text and text == before.split("//\n", 2)[0] + "//\n" + \
+        before.split("//\n", 2)[2]
+
+
+def children_named(parent: int, name: str) -> list[int]:
+    """Pids of ``parent``'s child processes called ``name`` (from /proc: no procps needed)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            text = stat.read_text()
+        except OSError:
+            continue
+        comm = text[text.index("(") + 1:text.rindex(")")]
+        ppid = int(text[text.rindex(")") + 2:].split()[1])
+        if ppid == parent and comm == name:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
+    """The video keys in a real terminal: seek, mark start and end, save the file."""
+    t = session
+    require_binary("mpv")
+    make_clip(t.root / "videos" / "green_tea.mp4")
+    config = t.root / "foon.toml"
+    # No display in CI: mpv without a window or sound, set the way a user would.
+    config.write_text(config.read_text().replace(
+        "mpv_args = []", 'mpv_args = ["--vo=null", "--ao=null"]'))
+    t.start()
+    t.wait_for("Unit 1 of 4")
+    t.wait_for("/ 0:10.00")  # green_tea.txt's '# Source:' video, loaded in mpv
+    t.wait_for("green_tea.mp4")
+    mpv = children_named(t.pid(), "mpv")
+    assert len(mpv) == 1, mpv
+    t.keys("M-L", "M-j", "M-j")  # +5 s, -1 s, -1 s (alt+shift+l, alt+j)
+    t.wait_for("0:03.00 / 0:10.00")
+    t.keys("M-w")  # mark the start, with the cursor in an editor field
+    t.wait_for("Marked start 0:03")
+    t.keys("M-l", "M-l", "M-l")
+    t.wait_for("0:06.00 / 0:10.00")
+    t.keys("M-e")
+    t.wait_for("Marked end 0:06")
+    t.keys("C-s")
+    text = wait_file(t.root / "subgraphs/green_tea.txt", "M11\tfill\t0:03\t0:06\n")
+    assert "M12\tboil\t0:10\t1:30\n" in text  # the other units are untouched
+    marks = (t.root / "videos" / "green_tea.marks.tsv").read_text()
+    assert marks == ("0:03.00\tgreen_tea.txt unit 1 (fill) start 0:03\n"
+                     "0:06.00\tgreen_tea.txt unit 1 (fill) end 0:06\n")
+    t.keys("C-q")
+    end = time.monotonic() + 10
+    while t.alive() and time.monotonic() < end:
+        time.sleep(0.2)
+    assert not t.alive()
+    for pid in mpv:  # mpv went with the app
+        end = time.monotonic() + 10
+        while time.monotonic() < end:
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                break
+            time.sleep(0.1)
+        else:
+            raise AssertionError(f"mpv {pid} outlived the app")

@@ -1,0 +1,34 @@
+"""The app on fixed sample data (a copy of data/demo), for snapshot and pilot tests."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from foon_tui.tui.app import FoonApp, make_app
+from foon_tui.annotate.workspace import data_dir, open_workspace
+
+DEMO = data_dir() / "demo"
+
+
+def demo_copy(tmp: Path, name: str = "demo") -> Path:
+    """A private copy of the demo workspace (tests write to it)."""
+    dest = tmp / name
+    shutil.copytree(DEMO, dest, ignore=shutil.ignore_patterns(".foon"))
+    return dest
+
+
+def build(root: Path, **options) -> FoonApp:
+    """The app as ``foon tui ROOT`` builds it, with the cursor blink frozen and no
+    background disk polling (tests check the disk themselves)."""
+    options.setdefault("cursor_blink", False)
+    options.setdefault("watch_interval", None)
+    return make_app(open_workspace(root), **options)
+
+
+async def settle(pilot) -> None:
+    """Wait for the workers (loading, saving, searching) and the screen to catch up."""
+    await pilot.pause()
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+    await pilot.pause()
