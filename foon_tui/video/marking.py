@@ -3,7 +3,9 @@
 A mark is the playhead in seconds (mpv's ``time-pos``) minus the annotator's reaction
 offset, written in the file's own syntax (``m:ss``, ``m:ss:xx`` or ``h:mm:ss``) and
 rounded to the precision that syntax has. A mark that would put the end before the
-start is refused with a :class:`MarkRefused` that says what to do instead.
+start is refused with a :class:`MarkRefused` that says what to do instead; a start
+marked after the current end moves the end to the new start (``Mark.end``), since the
+annotator is re-marking a later span and the old end no longer means anything.
 Pure logic: no Textual, no mpv, so it is tested on its own.
 """
 
@@ -31,11 +33,16 @@ class Mark:
     playhead: float  # seconds, as mpv reported them
     seconds: float  # the time the text stands for, after offset and rounding
     text: str  # what goes into the field, in the file's syntax
+    # For a start after the current end: the end field's new text (the start itself).
+    end: str | None = None
+    old_end: str | None = None
 
     def describe(self, offset_ms: int = 0) -> str:
         shown = f"{self.which} {self.text}"
         if offset_ms:
             shown += f" (playhead {self.playhead:.2f} s, reaction offset {offset_ms} ms)"
+        if self.end is not None:
+            shown += f"; end {self.old_end} moved to {self.end}: mark the end again"
         return shown
 
 
@@ -100,10 +107,8 @@ def make_mark(
     else:
         other = time_seconds(end, reading)
         if other is not None and written > other:
-            raise MarkRefused(
-                f"start {text} would come after the end {end.strip()}: "
-                "mark the end first (or clear the end field), then mark the start"
-            )
+            # A later span: the end follows the start, so the unit stays valid (FOON402).
+            mark = Mark(which, float(playhead), written, text, end=text, old_end=end.strip())
     return mark
 
 

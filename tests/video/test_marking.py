@@ -86,10 +86,18 @@ def test_offset_counts_when_comparing() -> None:
         make_mark("end", 5.2, start="0:05", offset_ms=800)
 
 
-def test_start_after_end_is_refused() -> None:
-    with pytest.raises(MarkRefused, match=r"start 0:09 would come after the end 0:08"):
-        make_mark("start", 9.0, end="0:08")
-    assert make_mark("start", 7.0, end="0:08").text == "0:07"
+def test_start_after_end_moves_the_end_to_the_start() -> None:
+    # The case: at 0:17.92 with the span 0:13-0:13, re-marking the start.
+    mark = make_mark("start", 17.92, end="0:13")
+    assert (mark.text, mark.end, mark.old_end) == ("0:18", "0:18", "0:13")
+    assert mark.describe() == "start 0:18; end 0:13 moved to 0:18: mark the end again"
+    # Compared after rounding, in the file's syntax: 8.2 s writes 0:08, not after 0:08.
+    assert make_mark("start", 8.2, end="0:08").end is None
+    assert make_mark("start", 7.0, end="0:08").end is None
+    hundredths = make_mark("start", 9.5, end="0:09:20", fmt=TimeFormat.MSSXX)
+    assert (hundredths.text, hundredths.end) == ("0:09:50", "0:09:50")
+    # With the reaction offset the start may land before the end after all.
+    assert make_mark("start", 8.4, end="0:08", offset_ms=500).end is None
 
 
 @pytest.mark.parametrize("other", ["", "  ", "Assumed", "assume", "3:0s7", "1:75"])
