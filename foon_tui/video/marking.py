@@ -72,6 +72,23 @@ def time_seconds(text: str, reading: Reading) -> float | None:
     return parse_time(text, reading).seconds
 
 
+def mark_time(
+    playhead: float | None,
+    *,
+    offset_ms: int = 0,
+    fmt: TimeFormat = TimeFormat.MSS,
+    reading: Reading = Reading.HUNDREDTHS,
+) -> tuple[float, str]:
+    """The playhead after the reaction offset, as seconds and as the file will write it."""
+    if playhead is None:
+        raise MarkRefused("the player has no playhead position yet: load a video first")
+    text = format_time(mark_seconds(playhead, offset_ms), fmt)
+    # The file may read a:b:c as hours; read our text back the same way it will be.
+    written = parse_time(text, _reading_for(fmt, reading)).seconds
+    assert written is not None, text
+    return written, text
+
+
 def make_mark(
     which: Which,
     playhead: float | None,
@@ -89,13 +106,8 @@ def make_mark(
     """
     if which not in ("start", "end"):
         raise ValueError(f"which must be 'start' or 'end', not {which!r}")
-    if playhead is None:
-        raise MarkRefused("the player has no playhead position yet: load a video first")
-    seconds = mark_seconds(playhead, offset_ms)
-    text = format_time(seconds, fmt)
-    # The file may read a:b:c as hours; read our text back the same way it will be.
-    written = parse_time(text, _reading_for(fmt, reading)).seconds
-    assert written is not None, text
+    written, text = mark_time(playhead, offset_ms=offset_ms, fmt=fmt, reading=reading)
+    assert playhead is not None
     mark = Mark(which, float(playhead), written, text)
     if which == "end":
         other = time_seconds(start, reading)
