@@ -11,12 +11,10 @@ If the mpv we started dies (killed, crashed) it is started again and the video i
 reloaded at the same position; if the annotator closed it, the next transport key
 starts it again. An attached mpv is reconnected to whenever it comes back.
 
-Finding the video (:func:`find_video`): the subgraph's ``# Source:`` header when it
-names a local file (relative to the subgraph file or the workspace, or by file name
-in the workspace's video folders), else ``[video] video`` of ``foon.toml``; the app
-may also choose one. The timestamp log (:func:`find_timelog`): ``[video] timelog``,
-else a ``.srt``/``.vtt``/``.tsv``/``.log`` named like the video beside it or in the
-log folders, else the marks log the app writes beside the video.
+Which video and log go with a file is :mod:`foon_tui.video.locate`'s job; when the
+open file has none, :meth:`VideoController.unload` stops playback so that nothing
+plays that belongs to another file, and :meth:`VideoController.mark_playhead` refuses
+marks until the file has a video.
 """
 
 from __future__ import annotations
@@ -27,11 +25,10 @@ import logging
 import os
 import shutil
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
-from urllib.parse import unquote, urlparse
 
 from .mpv.ipc import MpvClient, MpvError
 from .mpv.process import (
@@ -43,133 +40,28 @@ from .mpv.process import (
     find_mpv,
     make_private_dir,
 )
-from .timelog import marks_path_for
-from ..annotate.workspace import VideoSection
+from .locate import (  # re-exported: the video pane imports them from here
+    LOG_SUFFIXES_BESIDE,
+    LOG_SUFFIXES_IN_LOG_DIRS,
+    VIDEO_SUFFIXES,
+    VideoChoice,
+    VideoSettings,
+    expand,
+    find_timelog,
+    find_video,
+    list_media,
+    list_videos,
+    source_candidates,
+)
+from .marking import MarkRefused
 
 log = logging.getLogger(__name__)
-
-VIDEO_SUFFIXES = frozenset(
-    {".mp4", ".mkv", ".webm", ".mov", ".avi", ".m4v", ".mpg", ".mpeg", ".ogv", ".flv", ".wmv"}
-)
-# Beside the video only formats that cannot be a subgraph; log folders may hold .txt.
-LOG_SUFFIXES_BESIDE = (".srt", ".vtt", ".tsv", ".log")
-LOG_SUFFIXES_IN_LOG_DIRS = (*LOG_SUFFIXES_BESIDE, ".txt")
 
 # How often the shown time may change: mpv reports time-pos on every frame.
 TIME_UPDATES_PER_SECOND = 10.0
 # An mpv that dies more often than this is left down rather than restarted in a loop.
 MAX_RESTARTS = 3
 RESTART_WINDOW = 60.0
-
-
-# The [video] section of foon.toml, validated where the rest of the file is.
-VideoSettings = VideoSection
-
-
-# ---------------------------------------------------------------------- finding files
-
-
-def _expand(text: str, base: Path) -> Path:
-    path = Path(os.path.expanduser(text))
-    return path if path.is_absolute() else base / path
-
-
-def source_candidates(
-    source: str | None,
-    subgraph_path: Path | None,
-    root: Path,
-    video_dirs: Sequence[Path] = (),
-) -> list[Path]:
-    """Where the video a ``# Source:`` header names could be, most specific first."""
-    if not source or not source.strip():
-        return []
-    text = source.strip()
-    parsed = urlparse(text)
-    local: str | None = None
-    if parsed.scheme == "file":
-        local = unquote(parsed.path)
-    elif not parsed.scheme or len(parsed.scheme) == 1:  # "C:\..." parses as scheme "c"
-        local = text
-    candidates: list[Path] = []
-    if local is not None:
-        path = Path(os.path.expanduser(local))
-        if path.is_absolute():
-            candidates.append(path)
-        else:
-            if subgraph_path is not None:
-                candidates.append(subgraph_path.parent / path)
-            candidates.append(root / path)
-        name = path.name
-    else:
-        name = Path(unquote(parsed.path)).name  # a downloaded copy of a web video
-    if name and Path(name).suffix.lower() in VIDEO_SUFFIXES:
-        candidates.extend(folder / name for folder in video_dirs)
-    return list(dict.fromkeys(candidates))
-
-
-def find_video(
-    *,
-    sources: Iterable[str] = (),
-    subgraph_path: Path | None = None,
-    root: Path,
-    video_dirs: Sequence[Path] = (),
-    settings: VideoSettings | None = None,
-) -> Path | None:
-    """The local video for a subgraph: its ``# Source:`` header, else foon.toml's."""
-    for source in sources:
-        for candidate in source_candidates(source, subgraph_path, root, video_dirs):
-            if candidate.is_file():
-                return candidate.resolve()
-    if settings is not None and settings.video:
-        configured = _expand(settings.video, root)
-        if configured.is_file():
-            return configured.resolve()
-    return None
-
-
-def find_timelog(
-    video: Path | None,
-    *,
-    root: Path,
-    log_dirs: Sequence[Path] = (),
-    settings: VideoSettings | None = None,
-) -> Path | None:
-    """The timestamp log to show: foon.toml's, one named like the video, or its marks log."""
-    if settings is not None and settings.timelog:
-        return _expand(settings.timelog, root)
-    if video is None:
-        return None
-    stem = video.stem
-    for suffix in LOG_SUFFIXES_BESIDE:
-        candidate = video.with_name(stem + suffix)
-        if candidate.is_file() and candidate != marks_path_for(video):
-            return candidate
-    for folder in log_dirs:
-        for suffix in LOG_SUFFIXES_IN_LOG_DIRS:
-            candidate = folder / (stem + suffix)
-            if candidate.is_file():
-                return candidate
-    # Nothing else: follow the marks log, so the annotator's own marks show up.
-    return marks_path_for(video)
-
-
-def list_media(folders: Iterable[Path], suffixes: Iterable[str]) -> list[Path]:
-    """Files with one of ``suffixes`` in ``folders`` (not recursive), to choose one in the app."""
-    wanted = frozenset(suffixes)
-    found: dict[Path, None] = {}
-    for folder in folders:
-        try:
-            entries = sorted(folder.iterdir())
-        except OSError:
-            continue
-        for entry in entries:
-            if entry.suffix.lower() in wanted and entry.is_file():
-                found.setdefault(entry.resolve(), None)
-    return list(found)
-
-
-def list_videos(folders: Iterable[Path]) -> list[Path]:
-    return list_media(folders, VIDEO_SUFFIXES)
 
 
 # ---------------------------------------------------------------------- the player
@@ -248,6 +140,7 @@ class VideoController:
         self._restarts: list[float] = []
         self._last_pos: float | None = None  # unthrottled, to restore after a restart
         self._removers: list[Callable[[], None]] = []
+        self._choice: VideoChoice | None = None  # the open file's, for refusals
 
     # ------------------------------------------------------------------ state
 
@@ -448,7 +341,7 @@ class VideoController:
 
     async def _attach(self) -> None:
         assert self.settings.mpv_socket is not None
-        path = _expand(self.settings.mpv_socket, self.root)
+        path = expand(self.settings.mpv_socket, self.root)
         self._socket = path
         self._set(attached=True, socket=os.fspath(path), status="starting",
                   message=f"connecting to mpv at {path}…")
@@ -516,11 +409,47 @@ class VideoController:
 
     # ------------------------------------------------------------------ files
 
-    async def open(self, video: Path | None) -> None:
-        """Make ``video`` the one to play and load it (None: forget it)."""
-        self._set(video=video)
-        if video is None:
+    async def use(self, choice: VideoChoice) -> None:
+        """Play the open file's video, or unload what plays when the file has none."""
+        self._choice = choice
+        if choice.video is None:
+            await self.unload()
+        else:
+            await self.open(choice.video)
+
+    async def unload(self) -> None:
+        """Stop playback and unload the file, so no other file's video stays up to mark."""
+        self._set(video=None)
+        self._last_pos = None
+        if not self.client.connected:
             return
+        async with self._load_lock:
+            try:
+                if await self.client.get_property_or_none("path") is not None:
+                    # mpv runs with --idle=yes: "stop" leaves it up with nothing loaded.
+                    await self.client.command("stop")
+            except MpvError as exc:
+                raise VideoError(f"could not unload the video: {exc}") from None
+
+    async def mark_playhead(self) -> float:
+        """The playhead for a mark; MarkRefused while the open file has no video loaded."""
+        video = self._state.video
+        if video is None:
+            choice = self._choice
+            raise MarkRefused(choice.reason if choice is not None and not choice.found
+                              else "no video for this file: choose one first, or type the times")
+        playhead = await self.playhead()
+        loaded = self._state.loaded or self.client.properties.get("path")
+        if playhead is None or not isinstance(loaded, str) or not _same_file(loaded, video):
+            raise MarkRefused(f"{video.name} is not loaded in mpv yet: wait for it, then mark")
+        return playhead
+
+    async def open(self, video: Path | None) -> None:
+        """Make ``video`` the one to play and load it (None: unload what plays)."""
+        if video is None:
+            await self.unload()
+            return
+        self._set(video=video)
         if not video.is_file():
             raise VideoError(f"{video}: no such video file")
         client = await self._ready()

@@ -38,6 +38,9 @@ class Cue:
     end: float | None  # None: lasts until the next cue (plain logs)
     text: str
     line: int  # 1-based line in the source file where the cue begins
+    # Marks logs: the subgraph file and 1-based unit the mark went to (None in old logs).
+    file: str | None = None
+    unit: int | None = None
 
 
 class TimelogError(ValueError):
@@ -150,6 +153,11 @@ def parse_plain_line(text: str, *, path: str | os.PathLike[str], line: int) -> C
         start = parse_time(time_text)
     except ValueError as exc:
         raise TimelogError(path, line, f"{exc} (lines look like '1:05<TAB>text')") from None
+    # A marks log line: time, text, file, unit (older logs have the first two only).
+    fields = note.split("\t") if separator == "\t" else [note]
+    if len(fields) == 3 and fields[2].strip().isdigit():
+        return Cue(start, None, fields[0].strip(), line, fields[1].strip() or None,
+                   int(fields[2]))
     return Cue(start, None, note.strip(), line)
 
 
@@ -387,14 +395,23 @@ def marks_path_for(video: str | os.PathLike[str]) -> Path:
     return video_path.with_name(video_path.stem + ".marks.tsv")
 
 
-def append_mark(path: str | os.PathLike[str], seconds: float, text: str) -> Cue:
-    """Append ``time<TAB>text`` to the marks log at ``path``, creating it if needed."""
+def append_mark(path: str | os.PathLike[str], seconds: float, text: str, *,
+                file: str | None = None, unit: int | None = None) -> Cue:
+    """Append ``time<TAB>text[<TAB>file<TAB>unit]`` to the marks log at ``path``.
+
+    ``file`` and ``unit`` (1-based) say which subgraph file's unit the mark went to.
+    """
     try:
         stamp = format_time(seconds)
     except (TypeError, ValueError) as exc:
         raise TimelogError(path, None, f"cannot add mark: {exc}") from None
     # One mark, one line: tabs or newlines in the note would break the format.
     clean = " ".join(str(text).split())
+    where = ""
+    if unit is not None:
+        if isinstance(unit, bool) or not isinstance(unit, int) or unit < 1:
+            raise TimelogError(path, None, f"cannot add mark: unit must be 1 or more, not {unit!r}")
+        where = "\t" + " ".join(str(file or "").split()) + f"\t{unit}"
     try:
         with open(path, "a+b") as handle:
             handle.seek(0, os.SEEK_END)
@@ -404,9 +421,10 @@ def append_mark(path: str | os.PathLike[str], seconds: float, text: str) -> Cue:
                 handle.seek(size - 1)
                 if handle.read(1) != b"\n":
                     prefix = b"\n"  # never glue onto a last line missing its newline
-            handle.write(prefix + f"{stamp}\t{clean}\n".encode())
+            handle.write(prefix + f"{stamp}\t{clean}{where}\n".encode())
             handle.seek(0)
             line = handle.read().count(b"\n")
     except OSError as exc:
         raise TimelogError(path, None, f"cannot write mark: {exc.strerror or exc}") from None
-    return Cue(parse_time(stamp), None, clean, line)
+    clean_file = " ".join(str(file or "").split()) or None
+    return Cue(parse_time(stamp), None, clean, line, clean_file if unit else None, unit)

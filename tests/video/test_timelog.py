@@ -331,3 +331,21 @@ def test_append_mark_rejects_bad_times(tmp_path: Path, seconds: float) -> None:
 def test_append_mark_into_missing_directory(tmp_path: Path) -> None:
     with pytest.raises(TimelogError, match="cannot write mark"):
         append_mark(tmp_path / "no" / "m.tsv", 1.0, "x")
+
+
+def test_marks_record_the_file_and_unit_and_old_logs_still_read(tmp_path: Path) -> None:
+    marks = tmp_path / "sandwich.marks.tsv"
+    marks.write_text("0:01.00\told mark without columns\n")  # a log from before
+    cue = append_mark(marks, 6.0, "drain end 0:06", file="subgraphs/0200-cheese\tsandwich.txt",
+                      unit=2)
+    assert marks.read_text().splitlines()[1] == \
+        "0:06.00\tdrain end 0:06\tsubgraphs/0200-cheese sandwich.txt\t2"
+    assert (cue.file, cue.unit, cue.line) == ("subgraphs/0200-cheese sandwich.txt", 2, 2)
+    old, new = load_plain(marks)
+    assert (old.text, old.file, old.unit) == ("old mark without columns", None, None)
+    assert new == cue
+    # A hand-written log whose text holds tabs keeps them as text.
+    marks.write_text("0:03\tstir\tslowly\n")
+    assert load_plain(marks)[0].text == "stir\tslowly"
+    with pytest.raises(TimelogError, match="unit must be 1 or more"):
+        append_mark(marks, 1.0, "x", file="a.txt", unit=0)
