@@ -299,10 +299,16 @@ def _read_only_reason(result: ParseResult, readable: bool) -> str | None:
     return None
 
 
-def conflict_copy_path(path: Path, stamp: str) -> Path:
-    """Where "keep both" puts the user's version, beside the original."""
+def conflict_copy_path(path: Path, stamp: str, folder: Path | None = None) -> Path:
+    """Where "keep both" puts the user's version: ``folder``, by default the
+    ``.foon/conflicts/`` folder of the workspace holding ``path`` (beside ``path`` when it
+    is in none), which is never merged or validated as a subgraph."""
+    if folder is None:
+        from .workspace import conflicts_dir_for
+
+        folder = conflicts_dir_for(path)
     name = path.name
     for suffix in (".foon.json", ".txt", ".foon"):
         if name.endswith(suffix):
-            return path.with_name(f"{name[: -len(suffix)]}.mine-{stamp}{suffix}")
-    return path.with_name(f"{name}.mine-{stamp}")
+            return folder / f"{name[: -len(suffix)]}.mine-{stamp}{suffix}"
+    return folder / f"{name}.mine-{stamp}"

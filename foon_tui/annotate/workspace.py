@@ -272,10 +272,11 @@ class Workspace:
         if not self.config_file.is_file() and not any(p.exists() for p in paths):
             paths = [self.root]  # a plain folder of FOON files
         universal = {p for p in self.universal_files()}
-        return [f for f in _foon_files(paths) if f not in universal]
+        return [f for f in self._outside_state(_foon_files(paths)) if f not in universal]
 
     def universal_files(self) -> list[Path]:
-        return _foon_files([self.path(p) for p in self.config.workspace.universal])
+        return self._outside_state(
+            _foon_files([self.path(p) for p in self.config.workspace.universal]))
 
     def kitchen_files(self) -> list[Path]:
         found: list[Path] = []
@@ -329,6 +330,16 @@ class Workspace:
     def state_file(self) -> Path:
         return self.journal_dir.parent / "state.json"
 
+    @property
+    def conflicts_dir(self) -> Path:
+        """Where "keep both" copies go: outside what is merged and validated."""
+        return self.root / STATE_DIR / "conflicts"
+
+    def _outside_state(self, files: list[Path]) -> list[Path]:
+        # The app's own folder (journal, conflict copies) holds no subgraphs of the workspace.
+        state = (self.root / STATE_DIR).resolve()
+        return [f for f in files if not f.is_relative_to(state)]
+
 
 def _writable(folder: Path) -> bool:
     p = folder
@@ -342,6 +353,15 @@ def _writable(folder: Path) -> bool:
 def _user_dir(env: str, fallback: str) -> Path:
     base = os.environ.get(env)
     return (Path(base) if base else Path.home() / fallback) / "foon-tui"
+
+
+def conflicts_dir_for(path: Path) -> Path:
+    """The conflicts folder of the workspace holding ``path``, else ``path``'s folder."""
+    parent = path.resolve().parent
+    for candidate in (parent, *parent.parents):
+        if is_workspace(candidate):
+            return candidate / STATE_DIR / "conflicts"
+    return parent
 
 
 def open_workspace(folder: str | Path) -> Workspace:

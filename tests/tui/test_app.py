@@ -245,7 +245,7 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         await pilot.click("#choice-keep-both")
         await settle(pilot)
         assert path.read_bytes() == theirs
-        copies = list((root / "subgraphs").glob("green_tea.mine-*.txt"))
+        copies = list((root / ".foon" / "conflicts").glob("green_tea.mine-*.txt"))
         assert len(copies) == 1
         mine = copies[0].read_text()
         assert "M12\tboil\t0:10\t1:31" in mine and "0:02\t0:09" in mine
