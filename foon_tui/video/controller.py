@@ -39,6 +39,7 @@ from .mpv.process import (
     check_socket_path,
     find_mpv,
     make_private_dir,
+    remove_stale_private_dirs,
 )
 from .locate import (  # re-exported: the video pane imports them from here
     LOG_SUFFIXES_BESIDE,
@@ -281,6 +282,8 @@ class VideoController:
             self._started = False  # the next key looks again: it may be installed by then
             return
         if self._private_dir is None:
+            # Folders left by an app that was killed (kill -9 skips stop()).
+            await asyncio.to_thread(remove_stale_private_dirs)
             self._private_dir = make_private_dir()
             self._socket = self._private_dir / "mpv.sock"
         self._set(socket=os.fspath(self._socket))

@@ -9,6 +9,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import os
+import shutil
 import signal
 import stat
 import sys
@@ -67,8 +68,9 @@ def test_private_dir_is_0700_even_with_a_loose_umask() -> None:
         st = os.stat(path)
         assert stat.S_IMODE(st.st_mode) == 0o700
         assert st.st_uid == os.getuid()
+        assert stat.S_IMODE(os.stat(path / "owner").st_mode) == 0o600
     finally:
-        path.rmdir()
+        shutil.rmtree(path)
 
 
 def test_verify_private_dir_rejects_shared_dirs(tmp_path: Path) -> None:

@@ -45,16 +45,77 @@ def find_mpv(binary: str | os.PathLike[str] | None = None) -> str:
     return found
 
 
-def make_private_dir(prefix: str = "foon-mpv-") -> Path:
-    """A fresh temp directory only we can enter.
+PRIVATE_PREFIX = "foon-mpv-"
+OWNER_FILE = "owner"  # inside each private dir: "<pid> <process start time>" of its maker
+
+
+def _start_time(pid: int) -> str:
+    """When process ``pid`` started (Linux: /proc/PID/stat field 22), "" where unknown;
+    together with the pid it tells our process from a later one given the same pid."""
+    try:
+        stat_line = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return ""
+    return stat_line.rpartition(")")[2].split()[19]  # fields after "(comm)" start at 3
+
+
+def make_private_dir(prefix: str = PRIVATE_PREFIX) -> Path:
+    """A fresh temp directory only we can enter, marked with our pid.
 
     mpv's IPC accepts any command (including ``run``), so anyone who can reach the
-    socket can run programs as us: the socket must live where nobody else can.
+    socket can run programs as us: the socket must live where nobody else can. The
+    owner file lets a later run remove the folder when this process was killed.
     """
     path = Path(tempfile.mkdtemp(prefix=prefix))
     os.chmod(path, 0o700)  # mkdtemp already uses 0700; say it explicitly and verify
     verify_private_dir(path)
+    pid = os.getpid()
+    fd = os.open(path / OWNER_FILE, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o600)
+    with os.fdopen(fd, "w") as handle:
+        handle.write(f"{pid} {_start_time(pid)}\n")
     return path
+
+
+def _owner_gone(path: Path) -> bool:
+    """Whether the process that made private dir ``path`` no longer runs. Only folders
+    of ours (a real 0700 directory owned by us, with an owner file) are considered."""
+    try:
+        verify_private_dir(path)
+        fd = os.open(path / OWNER_FILE, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+        with os.fdopen(fd) as handle:
+            fields = handle.read(100).split()
+    except (OSError, MpvStartError):
+        return False
+    if not fields or not fields[0].isdigit():
+        return False
+    pid = int(fields[0])
+    if pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:
+        return True  # the pid now belongs to someone else's process: not our maker
+    started = fields[1] if len(fields) > 1 else ""
+    return bool(started) and _start_time(pid) not in ("", started)  # the pid was reused
+
+
+def remove_stale_private_dirs(folder: Path | None = None,
+                              prefix: str = PRIVATE_PREFIX) -> list[Path]:
+    """Remove the private dirs a killed app left in the temp folder; returns them."""
+    base = Path(folder) if folder is not None else Path(tempfile.gettempdir())
+    removed = []
+    try:
+        entries = sorted(base.glob(prefix + "*"))
+    except OSError:
+        return removed
+    for entry in entries:
+        if _owner_gone(entry):
+            shutil.rmtree(entry, ignore_errors=True)
+            if not entry.exists():
+                removed.append(entry)
+    return removed
 
 
 def verify_private_dir(path: Path) -> None:
