@@ -10,16 +10,8 @@
   entry: python -m foon_tui.cli.hook
   language: python
   types: [text]
-  # FOON files: *.foon and *.foon.json anywhere; *.txt named after FOON (FOON.txt) or inside
-  # a folder whose name has 'foon' or 'subgraph' in it, except the tables kept beside them.
-  # Override `files:` in your config if your subgraphs live elsewhere.
-  files: |
-    (?xi)
-    (
-      \.foon(\.json)?$
-    | (^|/)[^/]*foon[^/]*\.txt$
-    | (^|/)[^/]*(foon|subgraph)[^/]*/(.*/)?
-      (?!(motions?|utensils|requirements[^/]*|constraints[^/]*|readme|license|licence|copying
-         |changelog|changes|authors|notice|notes?|todo|cmakelists|robots)\.txt$)
-      [^/]+\.txt$
-    )
+  # Every file with a FOON suffix, wherever it lives (foon_tui.paths.hook_files_pattern();
+  # a test keeps the two equal). The hook itself skips side tables (motion.txt,
+  # utensils.txt, ...) by name and other text by content: a .txt file is FOON when it
+  # has '//' separators and O or M lines.
+  files: (?i)(\.foon\.json|\.foon|\.txt)$

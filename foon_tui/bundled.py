@@ -11,22 +11,15 @@ import os
 import sys
 from pathlib import Path
 
+from .paths import BUNDLED_TABLES
+
 _CHECKOUT = Path(__file__).resolve().parent.parent / "data"
 _INSTALLED = Path(sys.prefix) / "share" / "foon-tui" / "data"
 
 
-# The bundled default tables, named apart from the kitchen.json/utensils.txt/motion.txt
-# that users keep beside their FOONs (and from the shared third-party files).
-DEFAULT_TABLES = {
-    "kitchen": "default-kitchen.json",
-    "utensils": "default-utensils.txt",
-    "motions": "default-motions.txt",
-}
-
-
 def default_table(kind: str) -> Path:
     """The bundled default ``kitchen``, ``utensils`` or ``motions`` table."""
-    return data_dir() / DEFAULT_TABLES[kind]
+    return data_dir() / BUNDLED_TABLES[kind]
 
 
 def data_dir() -> Path:

@@ -2,28 +2,18 @@
 
 from __future__ import annotations
 
-import gc
 from collections.abc import Iterable
 from pathlib import Path
 
+from .errors import paused_gc
 from .index import UniversalIndex
 from .parse import ParseResult, read_file
-
-# Files that sit beside a FOON but are not FOONs.
-TABLE_NAMES = frozenset({"motion.txt", "motions.txt", "utensils.txt", "requirements.txt"})
-FOON_SUFFIXES = (".txt", ".foon", ".foon.json")
-
-
-def is_foon_name(name: str) -> bool:
-    return (
-        not name.startswith(".")
-        and name.lower() not in TABLE_NAMES
-        and name.lower().endswith(FOON_SUFFIXES)
-    )
+from .paths import is_foon_name
 
 
 def expand_paths(paths: Iterable[str | Path]) -> tuple[list[Path], list[str]]:
-    """Files named directly are kept as they are; folders give their FOON files, sorted.
+    """Files named directly are kept as they are; folders give their FOON files, sorted
+    (:func:`foon_tui.paths.is_foon_name`: side tables such as ``motion.txt`` are left out).
 
     Returns the files and, separately, the paths that do not exist.
     """
@@ -44,14 +34,9 @@ def load(paths: Iterable[str | Path]) -> tuple[UniversalIndex, list[ParseResult]
     """Parse every FOON file under ``paths`` into one deduplicated index."""
     files, missing = expand_paths(paths)
     # Loading makes many small objects and no cycles; pausing the cyclic GC halves the time.
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
+    with paused_gc():
         results = [read_file(f) for f in sorted(set(files), key=str)]
         index = UniversalIndex()
         for r in results:
             index.extend(r.subgraph.units)
-    finally:
-        if was_enabled:
-            gc.enable()
     return index, results, missing

@@ -8,11 +8,11 @@ the vocabulary (labels, states, motions) with counts.
 
 from __future__ import annotations
 
-import gc
 from collections import Counter
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
+from .errors import paused_gc
 from .model import (
     Dialect,
     FunctionalUnit,
@@ -102,14 +102,9 @@ class UniversalIndex:
 
     def extend(self, units: Iterable[FunctionalUnit]) -> None:
         """Add many units (bulk load: the cyclic GC is paused, nothing here makes cycles)."""
-        was_enabled = gc.isenabled()
-        gc.disable()
-        try:
+        with paused_gc():
             for u in units:
                 self.add(u)
-        finally:
-            if was_enabled:
-                gc.enable()
 
     # --- mutation ----------------------------------------------------------
     def add(self, unit: FunctionalUnit) -> AddResult:

@@ -12,7 +12,6 @@ separate units with ``//``.
 
 from __future__ import annotations
 
-import gc
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,6 +28,7 @@ from .model import (
     TimePoint,
     TimeSpan,
 )
+from .errors import os_reason, paused_gc
 from .times import Reading, infer_reading, is_assumed, parse_time
 
 _HEADER = re.compile(r"^#\s*([A-Za-z][\w -]*?)\s*:\s*(.*?)\s*$")
@@ -133,9 +133,8 @@ def read_file(path: str | Path, display: str | None = None) -> ParseResult:
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
-        reason = exc.strerror or str(exc)
         diag = Diagnostic(
-            path=shown, line=1, col=1, code="FOON100", message=f"cannot read file: {reason.lower()}"
+            path=shown, line=1, col=1, code="FOON100", message=f"cannot read file: {os_reason(exc)}"
         )
         return ParseResult(shown, Subgraph(), [diag], [], [])
     if str(path).endswith(".json"):
@@ -196,13 +195,8 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
     """``reading`` fixes how ``a:b:c`` times read, e.g. for one unit cut out of a larger file."""
     # Parsing allocates many small objects and no cycles: the cyclic GC would only
     # rescan them again and again (it doubles the time on the universal FOON).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
+    with paused_gc():
         return _Parser(text, path, reading).run()
-    finally:
-        if was_enabled:
-            gc.enable()
 
 
 class _Parser:

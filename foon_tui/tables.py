@@ -7,10 +7,12 @@ CLI can print it as it is and exit 2.
 from __future__ import annotations
 
 import json
+from collections.abc import Iterable
 from pathlib import Path
 
 from pydantic import ValidationError
 
+from .errors import os_reason
 from .model import KitchenItem, MotionRates, ObjectList
 
 
@@ -24,7 +26,7 @@ def _read_text(path: str | Path) -> str:
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
-        raise TableError(str(path), 1, 1, f"cannot read file: {(exc.strerror or str(exc)).lower()}")
+        raise TableError(str(path), 1, 1, f"cannot read file: {os_reason(exc)}")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -106,3 +108,14 @@ def parse_utensils(text: str) -> list[str]:
 
 def load_utensils(path: str | Path) -> list[str]:
     return parse_utensils(_read_text(path))
+
+
+def known_objects(utensils: Iterable[str], kitchen: Iterable[KitchenItem]) -> set[str]:
+    """The object labels a kitchen and a utensil list name (items and their containers): the
+    objects a FOON may relate to or hold without making them (FOON303/FOON304)."""
+    objects = set(utensils)
+    for item in kitchen:
+        objects.add(item.label)
+        if item.container:
+            objects.add(item.container)
+    return objects

@@ -19,8 +19,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..atomic import write_atomic
+from ..errors import os_reason
 from ..model import Dialect, FunctionalUnit, Header, Subgraph
 from ..parse import ParseResult, parse_bytes
+from ..paths import foon_suffix
 from ..write import write_text
 
 # Parser codes that mean the text could not be read as FOON at all.
@@ -166,7 +168,7 @@ class Document:
 
             result = read_file(path, shown)  # gives the FOON100 diagnostic
             doc = cls(path, shown, result, None)
-            doc.read_only_reason = f"cannot read the file: {(exc.strerror or str(exc)).lower()}"
+            doc.read_only_reason = f"cannot read the file: {os_reason(exc)}"
             return doc
         result = parse_bytes(data, shown)
         doc = cls(path, shown, result, Fingerprint.of(path, data))
@@ -308,7 +310,6 @@ def conflict_copy_path(path: Path, stamp: str, folder: Path | None = None) -> Pa
 
         folder = conflicts_dir_for(path)
     name = path.name
-    for suffix in (".foon.json", ".txt", ".foon"):
-        if name.endswith(suffix):
-            return folder / f"{name[: -len(suffix)]}.mine-{stamp}{suffix}"
+    if n := len(foon_suffix(name) or ""):
+        return folder / f"{name[:-n]}.mine-{stamp}{name[-n:]}"
     return folder / f"{name}.mine-{stamp}"

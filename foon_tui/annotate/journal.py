@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from ..atomic import write_atomic
+from ..errors import os_reason
 from .document import Fingerprint
 from .editing import ObjectDraft, StateDraft, UnitDraft
 
@@ -110,7 +111,7 @@ class Journal:
                 os.close(fd)
             self.error = None
         except OSError as exc:
-            self.error = f"{target}: cannot write the journal: {(exc.strerror or str(exc)).lower()}"
+            self.error = f"{target}: cannot write the journal: {os_reason(exc)}"
 
     def clear(self, display: str) -> None:
         try:
@@ -118,7 +119,7 @@ class Journal:
         except FileNotFoundError:
             pass
         except OSError as exc:
-            self.error = f"{self.path_for(display)}: {(exc.strerror or str(exc)).lower()}"
+            self.error = f"{self.path_for(display)}: {os_reason(exc)}"
 
     def last(self, journal: Path) -> JournalEntry | None:
         """The last complete record of one journal file."""

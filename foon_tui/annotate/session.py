@@ -89,7 +89,8 @@ class Session:
 
     def load(self) -> LoadReport:
         """Read everything; the heavy part, run in a worker thread."""
-        from ..tables import TableError, load_motion_rates, load_object_list, load_utensils
+        from ..tables import (TableError, known_objects, load_motion_rates, load_object_list,
+                              load_utensils)
 
         t0 = time.perf_counter()
         report = LoadReport()
@@ -124,18 +125,12 @@ class Session:
             except TableError as exc:
                 report.problems.append(str(exc))
         kitchens = {self.display(p): p for p in self.ws.kitchen_files()}
-        objects = set(utensils)
         for name, p in kitchens.items():
             try:
-                items = load_object_list(p)
+                self._kitchens[name] = load_object_list(p)
             except TableError as exc:
                 report.problems.append(str(exc))
-                continue
-            self._kitchens[name] = items
-            for item in items:
-                objects.add(item.label)
-                if item.container:
-                    objects.add(item.container)
+        objects = known_objects(utensils, (i for items in self._kitchens.values() for i in items))
         with self.lock:
             self.index = index
             self.results = results

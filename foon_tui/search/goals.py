@@ -13,6 +13,7 @@ from __future__ import annotations
 import shlex
 from pathlib import Path
 
+from ..errors import os_reason
 from ..model import KitchenItem
 from .identity import Identity, item_identity
 from .prepared import PreparedFoon
@@ -109,8 +110,7 @@ def read_goal_json(arg: str) -> KitchenItem:
     try:
         data = Path(path).read_text(encoding="utf-8-sig")
     except OSError as exc:
-        raise TableError(path, 1, 1, f"cannot read goal file: "
-                         f"{(exc.strerror or str(exc)).lower()}") from None
+        raise TableError(path, 1, 1, f"cannot read goal file: {os_reason(exc)}") from None
     return _select(parse_object_list(data, path), selector, path)
 
 

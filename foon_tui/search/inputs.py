@@ -14,12 +14,7 @@ from pathlib import Path
 
 from ..bundled import default_table
 from ..model import KitchenItem, MotionRates
-
-NAMES = {
-    "kitchen": ("kitchen.json",),
-    "utensils": ("utensils.txt",),
-    "motions": ("motion.txt", "motions.txt"),
-}
+from ..paths import SIDE_TABLES, table_beside
 
 
 @dataclass(frozen=True)
@@ -30,7 +25,7 @@ class TablePaths:
     origin: dict[str, str]  # table -> "given", "beside the FOON" or "bundled default"
 
     def describe(self) -> list[str]:
-        return [f"{name}: {getattr(self, name)} ({self.origin[name]})" for name in NAMES]
+        return [f"{name}: {getattr(self, name)} ({self.origin[name]})" for name in SIDE_TABLES]
 
 
 @dataclass(frozen=True)
@@ -45,27 +40,16 @@ class MissingTable(Exception):
     """No file given, none beside the FOON and no bundled default."""
 
 
-def _beside(foon_paths: Sequence[str | Path], names: tuple[str, ...]) -> Path | None:
-    for raw in foon_paths:
-        p = Path(raw)
-        folder = p if p.is_dir() else p.parent
-        for name in names:
-            candidate = folder / name
-            if candidate.is_file():
-                return candidate
-    return None
-
-
 def resolve_tables(foon_paths: Sequence[str | Path], kitchen: str | None = None,
                    utensils: str | None = None, motions: str | None = None) -> TablePaths:
     given = {"kitchen": kitchen, "utensils": utensils, "motions": motions}
     found: dict[str, Path] = {}
     origin: dict[str, str] = {}
-    for name, names in NAMES.items():
+    for name, names in SIDE_TABLES.items():
         if given[name]:
             found[name], origin[name] = Path(given[name]), "given"
             continue
-        beside = _beside(foon_paths, names)
+        beside = table_beside(foon_paths, name)
         if beside is not None:
             found[name], origin[name] = beside, "beside the FOON"
             continue

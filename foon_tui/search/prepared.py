@@ -14,13 +14,13 @@ the PreparedFoon until the FOON changes; values for a kitchen go when the Kitche
 
 from __future__ import annotations
 
-import gc
 import operator
 import threading
 import weakref
 from collections.abc import Iterable
 from itertools import islice
 
+from ..errors import paused_gc
 from ..index import UniversalIndex
 from ..model import FunctionalUnit, KitchenItem, ObjectNode
 from .identity import Identity, View, item_identity, view_of
@@ -94,13 +94,8 @@ class PreparedFoon:
 
     def _append(self, units: Iterable[FunctionalUnit]) -> int:
         # Many small objects and no cycles: the cyclic GC would only rescan them.
-        was_enabled = gc.isenabled()
-        gc.disable()
-        try:
+        with paused_gc():
             return self._append_units(units)
-        finally:
-            if was_enabled:
-                gc.enable()
 
     def _append_units(self, units: Iterable[FunctionalUnit]) -> int:
         memo_get = self._node_memo.get

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import gc
 from functools import cached_property
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, computed_field
 
+from ..errors import paused_gc
 from ..model import FunctionalUnit, Subgraph
 from .identity import Identity, View
 
@@ -98,13 +98,8 @@ class SearchResult(BaseModel):
         if self._presenter is None:
             return []
         step = self._presenter.step
-        was_enabled = gc.isenabled()
-        gc.disable()  # many small models and no cycles: see search()
-        try:
+        with paused_gc():  # many small models and no cycles: see search()
             return [step(u, unmet) for u, unmet in self._plan]
-        finally:
-            if was_enabled:
-                gc.enable()
 
     @property
     def functional_units(self) -> tuple[FunctionalUnit, ...]:

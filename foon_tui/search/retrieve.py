@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import gc
 import threading
 import time
 import weakref
 from collections.abc import Iterable, Mapping
 
+from ..errors import paused_gc
 from ..index import UniversalIndex
 from ..model import KitchenItem, MotionRates, ObjectNode
 from . import algorithms
@@ -16,7 +16,6 @@ from .order import execution_order
 from .prepared import Kitchen, PreparedFoon
 from .result import Obj, SearchResult, Source, Step
 
-ALGORITHMS = algorithms.ALGORITHMS
 
 Goal = KitchenItem | Identity | ObjectNode
 
@@ -75,21 +74,16 @@ def search(
     lock), so a TUI worker may search while another thread waits; the index itself must
     not be changed while a search runs.
     """
-    if algorithm not in ALGORITHMS:
-        raise ValueError(f"unknown algorithm {algorithm!r}; choose from {', '.join(ALGORITHMS)}")
+    if algorithm not in algorithms.ALGORITHMS:
+        raise ValueError(f"unknown algorithm {algorithm!r}; "
+                         f"choose from {', '.join(algorithms.ALGORITHMS)}")
     # A search makes small objects and no cycles; after a large FOON is loaded, a full
     # collection in the middle of it would cost more than the search itself.
     started = time.perf_counter()
     p = prepare(foon)
-    was_enabled = gc.isenabled()
-    with p.lock:
-        gc.disable()
-        try:
-            p.sync()
-            return _search(p, goal, kitchen, utensils, rates, algorithm, started)
-        finally:
-            if was_enabled:
-                gc.enable()
+    with p.lock, paused_gc():
+        p.sync()
+        return _search(p, goal, kitchen, utensils, rates, algorithm, started)
 
 
 def _search(p: PreparedFoon, goal, kitchen, utensils, rates, algorithm,

@@ -24,6 +24,8 @@ import srt
 import webvtt
 from webvtt.errors import MalformedCaptionError, MalformedFileError
 
+from ..errors import os_reason
+
 PLAIN_TIME_FORMS = "seconds (12.5), m:ss, h:mm:ss or m:ss.xx"
 
 _SECONDS = re.compile(r"(\d+)(?:[.,](\d+))?")
@@ -304,7 +306,7 @@ def _read_text(path: str | os.PathLike[str]) -> str:
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
-        raise TimelogError(path, None, f"cannot read: {exc.strerror or exc}") from None
+        raise TimelogError(path, None, f"cannot read: {os_reason(exc)}") from None
     # Stray bytes from other encodings must not stop a whole log from loading.
     return data.decode("utf-8-sig", errors="replace")
 
@@ -346,7 +348,7 @@ class LogTail:
         except FileNotFoundError:
             return TailUpdate([])  # not created yet, or mid-rotation
         except OSError as exc:
-            raise TimelogError(self.path, None, f"cannot read: {exc.strerror or exc}") from None
+            raise TimelogError(self.path, None, f"cannot read: {os_reason(exc)}") from None
         self._offset += len(data)
         chunks = (self._partial + data).split(b"\n")
         self._partial = chunks.pop()  # b"" when data ended with a newline
@@ -425,6 +427,6 @@ def append_mark(path: str | os.PathLike[str], seconds: float, text: str, *,
             handle.seek(0)
             line = handle.read().count(b"\n")
     except OSError as exc:
-        raise TimelogError(path, None, f"cannot write mark: {exc.strerror or exc}") from None
+        raise TimelogError(path, None, f"cannot write mark: {os_reason(exc)}") from None
     clean_file = " ".join(str(file or "").split()) or None
     return Cue(parse_time(stamp), None, clean, line, clean_file if unit else None, unit)

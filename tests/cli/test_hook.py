@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from foon_tui.cli.hook import files_of, main
+from foon_tui import paths
+from foon_tui.cli.hook import checked, files_of, main, split_args
 
 REPO = Path(__file__).resolve().parents[2]
 GOOD = "O1\tbowl\t0\nS1\tempty\nM1\tpour\t0:01\t0:05\nO1\tbowl\t0\nS2\tfull\n//\n"
@@ -33,44 +34,86 @@ def test_manifest_declares_the_hook():
     assert h["name"] and h["description"]
 
 
+def test_manifest_files_pattern_is_the_one_paths_builds():
+    assert hook()["files"] == paths.hook_files_pattern(), (
+        "the 'files' of .pre-commit-hooks.yaml drifted from foon_tui.paths; set it to "
+        f"{paths.hook_files_pattern()!r}")
+
+
+# check-jsonschema style acceptance lists: what pre-commit passes to the hook ...
 @pytest.mark.parametrize("path", [
     "subgraphs/FOON-111/0001-whipped_cream.txt",
     "subgraphs/new-recipe.txt",
     "data/Subgraphs/Pancake.TXT",
     "foon-data/universal/FOON.txt",
     "FOON.txt",
+    "broken.txt",
+    "recipes/x.txt",
+    "recipes/omelette.txt",
     "universal/my_foon.txt",
     "my-foon/nested/deeper/recipe.txt",
     "recipes/cake.foon",
     "cake.foon",
     "recipes/cake.foon.json",
+    "subgraphs/motion.txt",  # passed, then skipped by name (below)
+    "notes.txt",  # passed, then skipped by content (below)
 ])
-def test_files_pattern_matches_foon_files(path):
+def test_files_pattern_passes_every_foon_suffix(path):
     assert re.search(hook()["files"], path), path
 
 
 @pytest.mark.parametrize("path", [
-    "subgraphs/motion.txt",
-    "foon-data/universal/motion.txt",
-    "universal/foon/motions.txt",
-    "foon-data/universal/utensils.txt",
-    "requirements.txt",
-    "foon/requirements-dev.txt",
-    "subgraphs/README.txt",
-    "subgraphs/LICENSE.txt",
-    "subgraphs/notes.txt",
-    "foon/CMakeLists.txt",
-    "notes.txt",
-    "docs/howto.txt",
     "src/main.py",
     "subgraphs/recipe.md",
     "subgraphs/recipe.txt.bak",
     "universal/kitchen.json",
     "universal/goal_nodes.json",
     "universal/FOON.json",
+    "txt",
+    "recipes/foon",
 ])
-def test_files_pattern_skips_other_files(path):
+def test_files_pattern_skips_other_suffixes(path):
     assert not re.search(hook()["files"], path), path
+
+
+# ... and what the hook then checks, by name and by content.
+@pytest.mark.parametrize("name, text", [
+    ("broken.txt", BAD),
+    ("recipes/x.txt", GOOD),
+    ("notes-on-foon.txt", "//\nO\tbowl\nS\tempty\nM\tpour\nO\tbowl\nS\tfull\n//\n"),
+    ("no-leading-separator.txt", GOOD),
+    ("only-an-object.txt", "O1\tbowl\t0\n//\n"),
+    ("crlf.txt", GOOD.replace("\n", "\r\n")),
+    ("cake.foon", "not FOON at all: the suffix says it is, the validator says why not\n"),
+    ("cake.foon.json", "{}"),
+])
+def test_hook_checks_foon_files_wherever_they_are(tmp_path, name, text):
+    path = tmp_path / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    assert checked(str(path))
+
+
+@pytest.mark.parametrize("name, text", [
+    ("motion.txt", "pour\t0.9\n"),
+    ("motions.txt", "pour\t0.9\n"),
+    ("utensils.txt", "bowl\n//\nO\tbowl\n"),  # a side table even if it looks like FOON
+    ("default-motions.txt", "pour\t0.9\n"),
+    ("default-utensils.txt", "bowl\njar\n"),
+    ("requirements.txt", "pydantic>=2\n"),
+    ("README.txt", "Open the subgraphs with foon tui.\nOne unit:\n  O bowl\n"),
+    ("notes.txt", "// TODO\nOrder more eggs\nMonday\n"),
+    ("cake.md", GOOD),
+])
+def test_hook_skips_side_tables_by_name_and_other_text_by_content(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_text(text)
+    assert not checked(str(path))
+
+
+def test_side_tables_skipped_by_name_are_the_ones_paths_knows():
+    for name in paths.SIDE_TABLE_NAMES:
+        assert not paths.is_foon_name(name) and not checked(name), name
 
 
 def test_main_validates_the_files_it_is_given(tmp_path, capsys):
@@ -87,6 +130,20 @@ def test_files_of_skips_options_and_their_values():
     assert files_of(["--strict", "--universal", "u/FOON.txt", "a.txt", "--format=json",
                      "--select", "time", "b.txt"]) == ["a.txt", "b.txt"]
     assert files_of(["--", "--odd.txt"]) == ["--odd.txt"]
+    assert split_args(["--strict", "--universal", "u/FOON.txt", "a.txt", "--format=json"]) == (
+        ["--strict", "--universal", "u/FOON.txt", "--format=json"], ["a.txt"])
+
+
+def test_main_skips_what_is_not_foon_and_says_so(tmp_path, capsys):
+    (tmp_path / "broken.txt").write_text(BAD)
+    (tmp_path / "motion.txt").write_text("pour\t0.9\n")
+    (tmp_path / "notes.txt").write_text("buy eggs\n")
+    files = [str(tmp_path / n) for n in ("broken.txt", "motion.txt", "notes.txt")]
+    assert main(["--format", "github", *files]) == 1
+    out, err = capsys.readouterr()
+    assert "broken.txt,line=3,col=14" in out and "motion.txt" not in out
+    assert "not FOON, not checked:" in err and "notes.txt" in err
+    assert main(files[1:]) == 0
 
 
 # --- end to end: pre-commit installs the hook from this repository and runs it ------------
@@ -186,6 +243,23 @@ def test_pre_commit_try_repo_fails_on_the_broken_file(project, hook_repo):
     assert "subgraphs/bad.txt:3:14: FOON402 end 0:05 is before start 0:09" in out
     assert "good.txt:" not in out and "motion.txt:" not in out
     assert "Found 1 problem (1 error, 0 warnings) in 1 of 2 files." in out
+
+
+@pytest.mark.slow
+def test_pre_commit_try_repo_fails_on_foon_files_outside_foon_folders(project, hook_repo):
+    (project / "broken.txt").write_text(BAD)
+    (project / "recipes").mkdir()
+    (project / "recipes" / "x.txt").write_text(BAD.replace("pour", "stir"))
+    (project / "recipes" / "utensils.txt").write_text("bowl\n")
+    (project / "notes.txt").write_text("buy eggs\n")
+    proc = _try_repo(project, hook_repo, "broken.txt", "recipes/x.txt", "recipes/utensils.txt",
+                     "notes.txt")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 1, out
+    assert "Failed" in out and "(no files to check)" not in out
+    assert "broken.txt:3:14: FOON402 end 0:05 is before start 0:09" in out
+    assert "recipes/x.txt:3:14: FOON402" in out
+    assert "Found 2 problems (2 errors, 0 warnings) in 2 files." in out
 
 
 @pytest.mark.slow

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .search import ALGORITHMS, InputError, add_table_options, load_inputs
+from .search import InputError, add_table_options, load_inputs
 
 EPILOG = """\
 examples:
@@ -24,6 +24,7 @@ NOT_FOUND = "not found"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from ...search import ALGORITHMS
     from ..dispatch import add_command
 
     p = add_command(
@@ -90,7 +91,7 @@ class _Progress:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ...search import Kitchen, search
+    from ...search import ALGORITHMS, Kitchen, search
     from ...search.goals import GoalError, resolve_item
     from ...tables import TableError, load_object_list
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ...errors import os_reason
+
 EPILOG = """\
 examples:
   foon init my-workspace        create my-workspace/ with foon.toml and subgraphs/
@@ -46,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"foon init: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
-        print(f"foon init: {exc.filename or args.dir}: {(exc.strerror or str(exc)).lower()}",
+        print(f"foon init: {exc.filename or args.dir}: {os_reason(exc)}",
               file=sys.stderr)
         return 2
     for path in created:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ...errors import os_reason
+
 EPILOG = """\
 examples:
   foon merge subgraphs/ -o universal.txt
@@ -73,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             write_atomic(args.output, text.encode("utf-8"))
         except OSError as exc:
-            print(f"{args.output}: cannot write: {(exc.strerror or str(exc)).lower()}",
+            print(f"{args.output}: cannot write: {os_reason(exc)}",
                   file=sys.stderr)
             return 2
     else:

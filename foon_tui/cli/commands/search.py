@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")  # = foon_tui.search.ALGORITHMS
-
 EPILOG = """\
 examples:
   foon search --foon universal/FOON.txt --goal "whipped cream" --state whipped \\
@@ -32,6 +30,7 @@ exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from ...search import ALGORITHMS
     from ..dispatch import add_command
 
     p = add_command(

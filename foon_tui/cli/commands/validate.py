@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from ...errors import os_reason
+
 EPILOG = """\
 examples:
   foon validate recipe.txt                      check one file
@@ -28,9 +30,6 @@ beside the universal FOON, is used.
 exit status: 0 no errors, 1 errors found (or warnings with --strict),
 2 usage error or a file that cannot be read.
 """
-
-TABLE_FILES = ("motion.txt", "motions.txt")
-
 
 class _UsageError(Exception):
     """A problem with the options, reported as a message and exit status 2."""
@@ -96,13 +95,11 @@ class _Contexts:
         self._by_dir: dict[Path, object] = {}
 
     def _beside(self, folder: Path | None):
+        from ...paths import table_beside
         from ...tables import load_motion_rates
 
-        for name in TABLE_FILES if folder is not None else ():
-            table = folder / name
-            if table.is_file():
-                return load_motion_rates(table)
-        return None
+        table = table_beside([folder], "motions") if folder is not None else None
+        return load_motion_rates(table) if table is not None else None
 
     def for_file(self, path: Path):
         from ...validate import ValidationContext
@@ -122,7 +119,8 @@ class _Contexts:
 def _universal(path_text: str):
     """(ValidationContext, folder) for ``--universal``."""
     from ...files import load
-    from ...tables import load_object_list, load_utensils
+    from ...paths import table_beside
+    from ...tables import known_objects, load_object_list, load_utensils
     from ...validate import ValidationContext
 
     path = Path(path_text)
@@ -137,14 +135,9 @@ def _universal(path_text: str):
         raise _UsageError(f"--universal {_shown(path_text)}: no functional units found "
                          "(expected a FOON file such as universal/FOON.txt)")
     folder = path if path.is_dir() else path.parent
-    objects: set[str] = set()
-    if (folder / "utensils.txt").is_file():
-        objects.update(load_utensils(folder / "utensils.txt"))
-    if (folder / "kitchen.json").is_file():
-        for item in load_object_list(folder / "kitchen.json"):
-            objects.add(item.label)
-            if item.container:
-                objects.add(item.container)
+    utensils, kitchen = table_beside([folder], "utensils"), table_beside([folder], "kitchen")
+    objects = known_objects(load_utensils(utensils) if utensils else (),
+                            load_object_list(kitchen) if kitchen else ())
     return ValidationContext.from_index(index, objects=objects), folder
 
 
@@ -193,7 +186,7 @@ def run(args: argparse.Namespace) -> int:
         return _fail(str(exc))
     except OSError as exc:  # e.g. a folder that vanishes or cannot be listed mid-walk
         where = _shown(exc.filename) if exc.filename else "a path"
-        return _fail(f"{where}: {(exc.strerror or str(exc)).lower()}")
+        return _fail(f"{where}: {os_reason(exc)}")
     diags = select(diags, selected, ignored)
     _write(sys.stdout, render(diags, len(files), args.format, quiet=args.quiet))
     if unreadable:

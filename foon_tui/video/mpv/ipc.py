@@ -21,6 +21,8 @@ import time
 from collections.abc import Awaitable, Callable
 from typing import Any, Generic, Protocol, Self, TypeVar
 
+from ...errors import os_reason
+
 log = logging.getLogger(__name__)
 
 T = TypeVar("T")
@@ -335,7 +337,7 @@ class MpvClient:
         try:
             reader, writer = await asyncio.open_unix_connection(self.path, limit=_LINE_LIMIT)
         except OSError as exc:
-            reason = exc.strerror or str(exc)
+            reason = os_reason(exc)
             raise MpvConnectionError(f"cannot connect to mpv at {self.path}: {reason}") from exc
         conn = _Connection(reader, writer)
         if self._closed:
