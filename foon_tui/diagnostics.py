@@ -40,6 +40,8 @@ CODES: dict[str, CodeInfo] = {
     "FOON110": CodeInfo(E, "syntax", "malformed line"),
     "FOON111": CodeInfo(E, "syntax", "not valid UTF-8"),
     "FOON112": CodeInfo(E, "syntax", "binary file"),
+    "FOON113": CodeInfo(E, "syntax", "id with too many digits"),
+    "FOON114": CodeInfo(E, "syntax", "tab, line break, control character or '//' in a name"),
     # structure
     "FOON201": CodeInfo(E, "structure", "unit without a motion"),
     "FOON202": CodeInfo(E, "structure", "unit without inputs"),

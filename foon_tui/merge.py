@@ -5,16 +5,23 @@ are read in path order, units are deduplicated by identity, and the output is
 ordered by each unit's first source (file, line). Every copy's source is kept as
 ``# Provenance:`` lines, which the reader turns back into provenance, so merging
 the output again gives the same bytes.
+
+Inputs are validated first: a merge of files with errors would carry their
+placeholders (an object without a label reads as '?') into the universal FOON. The
+caller refuses such inputs, or merges with ``skip_invalid`` so that only the units
+holding an error are left out; either way the output passes validation.
 """
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from .files import load
 from .index import UniversalIndex
+from .diagnostics import Diagnostic
 from .model import Dialect, FunctionalUnit, Header, Motion, ObjectNode, State, Subgraph
 from .parse import ParseResult
 
@@ -32,9 +39,10 @@ class MergeStats:
     objects: int
     motions: int
     files_with_errors: int
+    units_skipped: int = 0
 
     def lines(self) -> list[str]:
-        return [
+        out = [
             f"files read:      {self.files}",
             f"units read:      {self.units_read}",
             f"duplicates:      {self.duplicates}",
@@ -42,6 +50,9 @@ class MergeStats:
             f"objects:         {self.objects}",
             f"motions:         {self.motions}",
         ]
+        if self.units_skipped:
+            out.insert(2, f"units left out: {self.units_skipped} (with errors)")
+        return out
 
 
 @dataclass
@@ -50,22 +61,63 @@ class MergeResult:
     results: list[ParseResult]
     missing: list[str]
     stats: MergeStats
+    errors: dict[str, list[Diagnostic]] = field(default_factory=dict)  # by file, in order
+    skipped: list[tuple[str, int, Diagnostic]] = field(default_factory=list)  # file, line, why
 
 
-def merge_paths(paths: Iterable[str | Path]) -> MergeResult:
-    index, results, missing = load(paths)
+def merge_paths(paths: Iterable[str | Path], *, skip_invalid: bool = False) -> MergeResult:
+    """Merge every FOON file under ``paths``. Errors of each file are in ``errors``;
+    with ``skip_invalid`` the units holding one are left out (listed in ``skipped``),
+    otherwise every readable unit is merged and the caller decides."""
+    from .validate import validate
+
+    errors: dict[str, list[Diagnostic]] = {}
+    skipped: list[tuple[str, int, Diagnostic]] = []
+
+    def keep(r: ParseResult) -> Iterable[FunctionalUnit]:
+        found = [d for d in validate(r) if d.is_error]
+        if found:
+            errors[r.path] = found
+        if not found or not skip_invalid:
+            return r.subgraph.units
+        bad = invalid_units(r, found)
+        for i, why in sorted(bad.items()):
+            skipped.append((r.path, r.unit_spans[i][0] if i < len(r.unit_spans) else 0, why))
+        return [u for i, u in enumerate(r.subgraph.units) if i not in bad]
+
+    index, results, missing = load(paths, keep)
     read = sum(len(r.subgraph.units) for r in results)
     st = index.stats()
     stats = MergeStats(
         files=len(results),
         units_read=read,
-        duplicates=read - len(index),
+        duplicates=read - len(index) - len(skipped),
         units=len(index),
         objects=st.objects,
         motions=st.motions,
-        files_with_errors=sum(1 for r in results if not r.ok),
+        files_with_errors=len(errors),
+        units_skipped=len(skipped),
     )
-    return MergeResult(index, results, missing, stats)
+    return MergeResult(index, results, missing, stats, errors, skipped)
+
+
+def invalid_units(result: ParseResult, errors: list[Diagnostic]) -> dict[int, Diagnostic]:
+    """Index of each unit that holds an error, with its first error.
+
+    An error is in a unit when its line lies in the unit's lines. A JSON subgraph has
+    no lines: any error leaves out all of its units.
+    """
+    units = result.subgraph.units
+    spans = result.unit_spans
+    if not result.text_lines or len(spans) != len(units):
+        return {i: errors[0] for i in range(len(units))} if errors else {}
+    starts = [a for a, _ in spans]
+    bad: dict[int, Diagnostic] = {}
+    for d in errors:
+        i = bisect.bisect_right(starts, d.line) - 1
+        if i >= 0 and d.line <= spans[i][1]:
+            bad.setdefault(i, d)
+    return bad
 
 
 def merged_subgraph(index: UniversalIndex, dialect: Dialect = "unindexed") -> Subgraph:

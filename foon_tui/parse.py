@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .diagnostics import Diagnostic
+from .errors import FoonError, os_reason, paused_gc
+from .limits import MAX_ID_DIGITS, is_ascii_digits, read_input
 from .model import (
     FunctionalUnit,
     Header,
@@ -28,10 +30,8 @@ from .model import (
     TimePoint,
     TimeSpan,
 )
-from .errors import os_reason, paused_gc
 from .times import Reading, infer_reading, is_assumed, parse_time
 
-_HEADER = re.compile(r"^#\s*([A-Za-z][\w -]*?)\s*:\s*(.*?)\s*$")
 _ANGLE = re.compile(r"<([^<>]*)>")
 PROVENANCE_KEY = "provenance"
 _THREE_PART = re.compile(r"\d:\d+:\d")
@@ -103,7 +103,30 @@ class ParseResult:
 
 
 def _is_node_line(head: str) -> bool:
-    return head[:1] in ("O", "S", "M") and (len(head) == 1 or head[1:].isdigit())
+    return head[:1] in ("O", "S", "M") and _good_id(head)
+
+
+def _good_id(head: str) -> bool:
+    """``O``, or ``O`` and at most MAX_ID_DIGITS ASCII digits."""
+    return len(head) == 1 or (len(head) <= MAX_ID_DIGITS + 1 and is_ascii_digits(head[1:]))
+
+
+def header_fields(text: str) -> tuple[str | None, str | None]:
+    """``# Key: value`` -> ("Key", "value"); (None, None) for other comments.
+
+    Hand-written rather than a regex: a backtracking pattern is quadratic on a long
+    run of spaces, and these lines come from untrusted files.
+    """
+    text = text.strip()
+    colon = text.find(":")
+    if not text.startswith("#") or colon < 0:
+        return None, None
+    key = text[1:colon].strip()
+    if not key or not ("A" <= key[0] <= "Z" or "a" <= key[0] <= "z"):
+        return None, None
+    if not all(c.isalnum() or c in "_ -" for c in key):
+        return None, None
+    return key, text[colon + 1:].strip()
 
 
 def _node_lines(text_lines: list[str], first: int, last: int) -> UnitLines:
@@ -131,11 +154,12 @@ def read_file(path: str | Path, display: str | None = None) -> ParseResult:
     """Parse a file; IO problems become a FOON100 diagnostic, never an exception."""
     shown = display or str(path)
     try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        diag = Diagnostic(
-            path=shown, line=1, col=1, code="FOON100", message=f"cannot read file: {os_reason(exc)}"
-        )
+        data = read_input(path)
+    except (OSError, FoonError) as exc:
+        what = "folder" if Path(path).is_dir() else "file"
+        reason = exc.message if isinstance(exc, FoonError) else os_reason(exc)
+        diag = Diagnostic(path=shown, line=1, col=1, code="FOON100",
+                          message=f"cannot read {what}: {reason}")
         return ParseResult(shown, Subgraph(), [diag], [], [])
     if str(path).endswith(".json"):
         return _parse_json(data, shown)
@@ -202,10 +226,16 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
 class _Parser:
     def __init__(self, text: str, path: str, reading: Reading | None = None) -> None:
         self.path = path
-        self.newline = "\r\n" if "\r\n" in text else "\n"
+        # CRLF only when every line ends so: in a file of mixed endings each line keeps
+        # its own '\r', so the file still writes back byte for byte.
+        crlf = text.count("\r\n")
+        self.newline = "\r\n" if crlf and crlf == text.count("\n") else "\n"
         self.final_newline = text.endswith("\n")
         body = text[:-1] if self.final_newline else text
-        self.lines = [ln.removesuffix("\r") for ln in body.split("\n")]
+        self.lines = body.split("\n")
+        if self.newline == "\r\n":
+            last = self.lines[-1][:-1] if self.final_newline else self.lines[-1]
+            self.lines = [ln[:-1] for ln in self.lines[:-1]] + [last]
         if text == "":
             self.lines = []
         self.diags: list[Diagnostic] = []
@@ -311,7 +341,7 @@ class _Parser:
             if kind == "S" or kind == "O" or kind == "M":
                 tab = raw.find("\t")
                 head = raw if tab < 0 else raw[:tab]
-                if len(head) == 1 or head[1:].isdigit():
+                if _good_id(head):
                     if self.dialect is None:
                         self.dialect = "indexed" if len(head) > 1 else "unindexed"
                     if not self.open:
@@ -357,8 +387,14 @@ class _Parser:
     def _bad_kind(self, ln: int, raw: str, head: str) -> None:
         if head[:1] in ("O", "S", "M") and len(head) > 1:
             self._open_unit(ln)
+            ident = head[1:]
+            if is_ascii_digits(ident):
+                self._error(ln, 2, "FOON113", f"id of this {head[0]} line has {len(ident)} "
+                            f"digits; ids have at most {MAX_ID_DIGITS}")
+                return
+            shown = ident if len(ident) <= 30 else ident[:27] + "..."
             self._error(
-                ln, 2, "FOON103", f"id '{head[1:]}' of this {head[0]} line is not a number "
+                ln, 2, "FOON103", f"id '{shown}' of this {head[0]} line is not a number "
                 f"(write {head[0]}<digits>, e.g. {head[0]}12, or {head[0]} alone without ids)"
             )
             return
@@ -371,8 +407,7 @@ class _Parser:
         )
 
     def _comment_line(self, ln: int, raw: str) -> None:
-        m = _HEADER.match(raw.strip())
-        key, value = (m.group(1), m.group(2)) if m else (None, None)
+        key, value = header_fields(raw)
         if key and key.lower() == PROVENANCE_KEY:
             self.saw_prov = True
             self.pending_prov.append(_parse_provenance(value or ""))
@@ -405,7 +440,7 @@ class _Parser:
             else:
                 col = len(fields[0]) + len(fields[1]) + 3
                 self._error(ln, col, "FOON104", f"motion flag '{f}' must be 0 (not moved) or 1 (moved)")
-                flag = f.strip("0") == "1" if f.isdigit() else None
+                flag = f.strip("0") == "1" if is_ascii_digits(f) else None
             extra = rest[1:]
             if extra and extra[-1] == "!":
                 marked = True
@@ -557,12 +592,17 @@ def _split(raw: str) -> tuple[list[str], int | None]:
 
 
 def _parse_provenance(value: str) -> Provenance:
-    """``file:line`` optionally followed by ``<TAB>source``."""
+    """``file:line`` optionally followed by ``<TAB>source``; both escaped (see
+    :func:`foon_tui.write.escape_field`)."""
+    from .names import unescape_field
+
     loc, _, source = value.partition("\t")
+    source = unescape_field(source.strip()) or None
     file, sep, line = loc.rpartition(":")
-    if sep and line.strip().isdigit():
-        return Provenance(file=file.strip() or None, line=int(line), source=source.strip() or None)
-    return Provenance(file=loc.strip() or None, source=source.strip() or None)
+    line = line.strip()
+    if sep and is_ascii_digits(line) and len(line) <= MAX_ID_DIGITS:
+        return Provenance(file=unescape_field(file.strip()) or None, line=int(line), source=source)
+    return Provenance(file=unescape_field(loc.strip()) or None, source=source)
 
 
 def reading_of(result: ParseResult) -> Reading:

@@ -14,7 +14,10 @@ from typing import NamedTuple
 
 ASSUMED_WORDS = frozenset({"assumed", "assume"})
 
-_NUMERIC = re.compile(r"^\d+(?::\d+){0,2}(?:\.\d+)?$")
+from .limits import MAX_TIME_DIGITS
+
+# ASCII digits only: '²' and other Unicode digits are not times.
+_NUMERIC = re.compile(r"^\d+(?::\d+){0,2}(?:\.\d+)?$", re.ASCII)
 
 
 class Reading(str, Enum):
@@ -50,10 +53,15 @@ def parse_time(text: str, reading: Reading = Reading.HUNDREDTHS) -> ParsedTime:
         return ParsedTime(None, True, None, None)
     if not t:
         return ParsedTime(None, False, "empty time (expected m:ss, m:ss:xx or Assumed)", "FOON401")
+    shown = t if len(t) <= 40 else t[:37] + "..."
     if not _NUMERIC.match(t):
         return ParsedTime(
-            None, False, f"malformed time '{t}' (expected m:ss, m:ss:xx or Assumed)", "FOON401"
+            None, False, f"malformed time '{shown}' (expected m:ss, m:ss:xx or Assumed)", "FOON401"
         )
+    if any(len(part) > MAX_TIME_DIGITS for part in re.split(r"[:.]", t)):
+        return ParsedTime(None, False, f"time '{shown}' has a part of more than "
+                          f"{MAX_TIME_DIGITS} digits (expected m:ss, m:ss:xx or Assumed)",
+                          "FOON401")
     frac = 0.0
     if "." in t:
         t, _, f = t.partition(".")
@@ -110,7 +118,7 @@ def infer_reading(texts: Iterable[str]) -> Reading:
         elif n == 2:
             three += 1
             last = t.rsplit(":", 1)[1].split(".")[0]
-            if last.isdigit() and int(last) >= 60:
+            if len(last.lstrip("0")) > 2 or int(last) >= 60:
                 return Reading.HUNDREDTHS
     return Reading.HOURS if three > two else Reading.HUNDREDTHS
 

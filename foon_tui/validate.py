@@ -11,6 +11,7 @@ the labels of a universal FOON and its motion success-rate table.
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from collections.abc import Iterable, Mapping
 
@@ -19,6 +20,7 @@ from rapidfuzz.distance import OSA, Levenshtein
 
 from .diagnostics import Diagnostic
 from .model import FunctionalUnit, MotionRates, ObjectNode
+from .names import name_problem, shorten, unit_names
 from .parse import ParseResult, UnitLines, parse_text, reading_of
 from .times import Reading
 
@@ -199,6 +201,8 @@ class ValidationContext:
 
 def clock(seconds: float) -> str:
     """Seconds shown unambiguously: ``m:ss`` or ``h:mm:ss``, hundredths after a dot."""
+    if not math.isfinite(seconds):
+        return str(seconds)
     cs = round(seconds * 100)
     h, rest = divmod(cs, 360000)
     m, rest = divmod(rest, 6000)
@@ -269,6 +273,7 @@ class _Checker:
         units = self.sub.units
         if not units:
             return self.out
+        self.names(units)
         self.structure(units)
         self.time(units)
         if self.ctx is not None:
@@ -276,6 +281,26 @@ class _Checker:
         if self.indexed:
             self.ids(units)
         return self.out
+
+    def names(self, units: tuple[FunctionalUnit, ...]) -> None:
+        """FOON114: names that written FOON text could not hold as they are."""
+        for i, u in enumerate(units):
+            for what, text in unit_names(u):
+                problem = name_problem(text)
+                if problem:
+                    line = self._line_with(i, text)
+                    self.emit(line, self.col(line, text), "FOON114",
+                              f"{what} {shorten(text)!r} contains {problem}; "
+                              "names cannot hold tabs, line breaks, control characters or '//'")
+
+    def _line_with(self, i: int, text: str) -> int:
+        spans = self.r.unit_spans
+        if i < len(spans) and spans[i][0] >= 1 and self.r.text_lines:
+            first, last = spans[i]
+            for ln in range(first, min(last, len(self.r.text_lines)) + 1):
+                if text in self.r.text_lines[ln - 1]:
+                    return ln
+        return self.unit_line(i)
 
     def structure(self, units: tuple[FunctionalUnit, ...]) -> None:
         m_example = "M<id><TAB>motion<TAB>start<TAB>end" if self.indexed else "M<TAB>motion"

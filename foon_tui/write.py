@@ -9,6 +9,9 @@ canonical form.
 from __future__ import annotations
 
 from .model import Dialect, FunctionalUnit, Motion, ObjectNode, State, Subgraph
+from .names import check_writable, escape_field, unescape_field
+
+__all__ = ["escape_field", "unescape_field", "write_lines", "write_text"]
 
 
 def _raw_dialect(raw: str) -> Dialect:
@@ -125,9 +128,9 @@ def render_unit(u: FunctionalUnit, dialect: Dialect) -> list[str]:
 def provenance_lines(u: FunctionalUnit) -> list[str]:
     out = []
     for p in u.provenance:
-        text = f"# Provenance:\t{p.file or ''}:{p.line or 0}"
+        text = f"# Provenance:\t{escape_field(p.file or '')}:{p.line or 0}"
         if p.source:
-            text += f"\t{p.source}"
+            text += f"\t{escape_field(p.source)}"
         out.append(text)
     return out
 
@@ -137,6 +140,9 @@ def canonical_layout(sub: Subgraph) -> tuple[str, ...]:
 
 
 def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
+    """The file's lines; raises :class:`~foon_tui.names.UnsafeText` for a name with a
+    tab or line break in it, which would write fields, lines or units of its own."""
+    check_writable(sub)
     d = dialect or sub.dialect
     layout = sub.layout if sub.layout is not None else canonical_layout(sub)
     out: list[str] = []

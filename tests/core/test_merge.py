@@ -75,8 +75,12 @@ def test_cli_prints_stats_and_rejects_missing_paths(two_files, capsys):
 def test_foon111_merge_is_deterministic_and_idempotent(foon111, tmp_path):
     shutil.copytree(foon111, tmp_path / "in")
     out1, out2 = tmp_path / "m1.txt", tmp_path / "m2.txt"
-    assert main(["merge", str(tmp_path / "in"), "-o", str(out1), "-q"]) == 0
+    # FOON-111 has real errors: refused, or merged without the units that hold them.
+    assert main(["merge", str(tmp_path / "in"), "-o", str(out1), "-q"]) == 1
+    assert not out1.exists()
+    assert main(["merge", str(tmp_path / "in"), "-o", str(out1), "-q", "--skip-invalid"]) == 0
     assert main(["merge", str(out1), "-o", str(out2), "-q"]) == 0
     assert out1.read_bytes() == out2.read_bytes()
     r = merge_paths([out1])
-    assert r.stats.units == merge_paths([tmp_path / "in"]).stats.units
+    assert not r.errors
+    assert r.stats.units == merge_paths([tmp_path / "in"], skip_invalid=True).stats.units

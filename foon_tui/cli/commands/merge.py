@@ -14,10 +14,21 @@ examples:
   foon merge subgraphs/ --format indexed -o universal-indexed.txt
   foon merge subgraphs/ --format json -o universal.json
 
+  foon merge subgraphs/ --skip-invalid -o universal.txt    leave out units with errors
+
 The output does not depend on the order of the inputs, and merging it again
 changes nothing. Each unit is preceded by '# Provenance:' lines naming every
 file and line it was read from.
+
+Inputs with errors are refused (exit 1, the errors listed), so that the output
+always passes 'foon validate'; --skip-invalid merges them without the units that
+hold an error, and lists those. OUT must be a regular file or a new path; a
+symlink is followed and its target replaced atomically.
+
+exit codes: 0 merged, 1 inputs have errors, 2 bad input or cannot write.
 """
+
+SHOWN = 50  # errors listed before '... and N more'
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -39,6 +50,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="unindexed",
         help="output dialect (default: unindexed, like a universal FOON)",
     )
+    p.add_argument("--skip-invalid", action="store_true",
+                   help="leave out the units that have errors (listed on stderr) instead "
+                   "of refusing the merge")
     p.add_argument("-q", "--quiet", action="store_true", help="do not print the statistics")
     p.set_defaults(func=run)
 
@@ -47,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     from ...atomic import write_atomic
     from ...merge import merge_paths, merged_subgraph
 
-    result = merge_paths(args.paths)
+    result = merge_paths(args.paths, skip_invalid=args.skip_invalid)
     if result.missing:
         for path in result.missing:
             print(f"{path}: no such file or folder", file=sys.stderr)
@@ -61,6 +75,19 @@ def run(args: argparse.Namespace) -> int:
         print(r.diagnostics[0], file=sys.stderr)
     if unreadable:
         return 2
+    if result.errors and not args.skip_invalid:
+        found = [d for diags in result.errors.values() for d in diags]
+        for d in found[:SHOWN]:
+            print(d, file=sys.stderr)
+        if len(found) > SHOWN:
+            print(f"... and {len(found) - SHOWN} more", file=sys.stderr)
+        print(f"foon merge: {len(found)} error(s) in {len(result.errors)} input file(s); "
+              "nothing written. Fix them, or pass --skip-invalid to leave out the units "
+              "that have them.", file=sys.stderr)
+        return 1
+    for path, line, why in result.skipped:
+        print(f"{path}:{line}: left out this unit (--skip-invalid): {why.code} {why.message}",
+              file=sys.stderr)
     dialect = "indexed" if args.format == "indexed" else "unindexed"
     sub = merged_subgraph(result.index, dialect)
     if args.format == "json":
@@ -83,8 +110,4 @@ def run(args: argparse.Namespace) -> int:
     if not args.quiet:
         for line in result.stats.lines():
             print(line, file=sys.stderr)
-        bad = result.stats.files_with_errors
-        if bad:
-            print(f"note: {bad} file(s) have errors; their readable units were merged. "
-                  "Run 'foon validate' on the inputs to see them.", file=sys.stderr)
     return 0

@@ -1,0 +1,149 @@
+"""What the names in a FOON (labels, states, items, provenance) may hold so that
+written FOON text says exactly what the model says.
+
+FOON text is line- and tab-based, and a ``//`` line ends a unit, so a name with a
+tab, a line break or ``//`` in it would write extra fields, lines or units. Such
+names can only come from the JSON form or from code: validation rejects them
+(FOON114) and the writer refuses them (:class:`UnsafeText`).
+
+Provenance file names and sources are real paths and URLs, which may hold any
+character, so they are escaped instead: tab, LF and CR become ``\\t``, ``\\n`` and
+``\\r``, and a backslash is doubled where it would otherwise start one of those
+(or ``\\\\``). Every other backslash stays as it is, so Windows paths read back
+unchanged.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+
+from .errors import EXIT_USAGE, FoonError
+from .model import FunctionalUnit, Subgraph
+
+_ESCAPES = {"\t": "\\t", "\n": "\\n", "\r": "\\r"}
+_UNESCAPES = {"t": "\t", "n": "\n", "r": "\r", "\\": "\\"}
+# One pass over the text finds any of them (no backtracking: a plain alternation).
+_UNSAFE = re.compile("[\x00-\x1f\x7f\x85\u2028\u2029]|//")
+_STRUCTURAL = re.compile("[\t\n\r]")
+
+
+class UnsafeText(FoonError):
+    """A name that would change the structure of the FOON text it is written into."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(message, exit_code=EXIT_USAGE)
+
+
+def name_problem(text: str, *, strict: bool = True) -> str | None:
+    """Why ``text`` cannot be a label, state or item in FOON text, or None.
+
+    Validation is ``strict``: no control characters and no ``//`` either. The writer
+    refuses only what would change the file's lines or fields (tab, LF, CR), so a file
+    that was read can always be written back.
+    """
+    if not (_UNSAFE if strict else _STRUCTURAL).search(text):
+        return None
+    for ch in text:
+        if ch == "\t":
+            return "a tab"
+        if ch in "\n\r\x0b\x0c\x85\u2028\u2029":
+            return "a line break"
+        if ord(ch) < 32 or ord(ch) == 127:
+            return f"control character U+{ord(ch):04X}"
+    if "//" in text:
+        return "'//' (the unit separator)"
+    return None
+
+
+def line_problem(text: str) -> str | None:
+    """Why ``text`` cannot be one whole line of FOON text (a header, a raw line): the
+    reader splits lines at LF only, so any other character reads back as written."""
+    return "a line break" if "\n" in text else None
+
+
+def unit_names(u: FunctionalUnit) -> Iterator[tuple[str, str]]:
+    """(what, text) for every name a unit writes: labels, states, items, categories."""
+    for side, objects in (("input", u.inputs), ("output", u.outputs)):
+        for o in objects:
+            yield f"{side} object label", o.label
+            if o.category is not None:
+                yield f"{side} object category", o.category
+            for s in o.states:
+                yield f"state of '{o.label}'", s.label
+                for item in (s.related or ()) + (s.ingredients or ()):
+                    yield f"item of state '{s.label}'", item
+    if u.motion is not None:
+        yield "motion label", u.motion.label
+
+
+def raw_lines(u: FunctionalUnit) -> Iterator[str]:
+    for o in u.inputs + u.outputs:
+        if o.raw is not None:
+            yield o.raw
+        yield from (s.raw for s in o.states if s.raw is not None)
+    if u.motion is not None and u.motion.raw is not None:
+        yield u.motion.raw
+
+
+def subgraph_problems(sub: Subgraph, *, strict: bool = True
+                      ) -> Iterator[tuple[int | None, str]]:
+    """(unit index or None, message) for everything in ``sub`` that cannot be written
+    safely as FOON text: unsafe names, raw lines or headers of more than one line,
+    layout lines that are not blank or ``//``."""
+    for i, u in enumerate(sub.units):
+        for what, text in unit_names(u):
+            problem = name_problem(text, strict=strict)
+            if problem:
+                yield i, f"{what} {shorten(text)!r} contains {problem}"
+        for raw in raw_lines(u):
+            if line_problem(raw):
+                yield i, f"raw line {shorten(raw)!r} holds a line break"
+    for h in sub.headers:
+        if line_problem(h.text) or not h.text.lstrip().startswith("#"):
+            yield None, f"header {shorten(h.text)!r} must be one line starting with '#'"
+    for tok in sub.layout or ():
+        if tok not in ("#", "U") and tok.strip() not in ("", "//"):
+            yield None, f"layout line {shorten(tok)!r} must be '#', 'U', '//' or blank"
+
+
+def check_writable(sub: Subgraph) -> None:
+    """Raise :class:`UnsafeText` for the first thing that cannot be written safely."""
+    for i, message in subgraph_problems(sub, strict=False):
+        where = f"unit {i + 1}: " if i is not None else ""
+        raise UnsafeText(f"refusing to write FOON text: {where}{message}")
+
+
+def shorten(text: str, width: int = 40) -> str:
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
+def escape_field(text: str) -> str:
+    """A provenance file name or source as one tab-free field (see the module doc)."""
+    out = []
+    for i, ch in enumerate(text):
+        if ch in _ESCAPES:
+            out.append(_ESCAPES[ch])
+        elif ch == "\\" and (i + 1 == len(text) or text[i + 1] in _UNESCAPES
+                             or text[i + 1] in _ESCAPES):
+            out.append("\\\\")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def unescape_field(text: str) -> str:
+    """The inverse of :func:`escape_field`; an unknown escape is kept as written."""
+    if "\\" not in text:
+        return text
+    out = []
+    i = 0
+    while i < len(text):
+        ch = text[i]
+        if ch == "\\" and i + 1 < len(text) and text[i + 1] in _UNESCAPES:
+            out.append(_UNESCAPES[text[i + 1]])
+            i += 2
+        else:
+            out.append(ch)
+            i += 1
+    return "".join(out)
