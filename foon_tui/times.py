@@ -1,12 +1,21 @@
-"""Video times as annotators write them: parse to seconds, format back.
+"""Video times: parse to seconds, format back. Two contracts, one implementation.
 
-Real files mix ``m:ss``, ``h:mm:ss`` and ``m:ss:xx`` (``xx`` = hundredths of a
+*Field times* (:func:`parse_time`, :func:`format_time`) are the motion times of a FOON
+file. Real files mix ``m:ss``, ``h:mm:ss`` and ``m:ss:xx`` (``xx`` = hundredths of a
 second), plus ``Assumed``/``assumed``/``Assume`` placeholders. Three-part times
-are ambiguous, so the reading is chosen per file (:func:`infer_reading`).
+are ambiguous, so the reading is chosen per file (:func:`infer_reading`). Parsing
+never raises: problems come back as a diagnostic code and message.
+
+*Clock times* (:func:`parse_clock`, :func:`format_clock`) are a player's clock and the
+times of a timestamp log: seconds (``12.5``), ``m:ss``, ``h:mm:ss`` with an optional
+decimal fraction (``1:05.25``, ``0:07,5``). ``parse_clock`` raises ``ValueError``, which
+log loaders turn into a message naming the file and line; its arithmetic is
+:func:`parse_time`'s.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable
 from enum import Enum
@@ -151,3 +160,37 @@ def format_time(seconds: float, fmt: TimeFormat = TimeFormat.MSS) -> str:
         return f"{h}:{m:02d}:{s:02d}"
     m, s = divmod(total, 60)
     return f"{m}:{s:02d}"
+
+
+CLOCK_FORMS = "seconds (12.5), m:ss, h:mm:ss or m:ss.xx"
+
+# ASCII digits only; minutes and seconds of a clock have two digits.
+_CLOCK = re.compile(r"[0-9]+(?::[0-9]{2}){0,2}(?:[.,][0-9]+)?")
+
+
+def parse_clock(text: str) -> float:
+    """Seconds from ``12.5``, ``m:ss``, ``h:mm:ss`` or ``m:ss.xx``; ValueError if bad."""
+    value = text.strip()
+    if not _CLOCK.fullmatch(value):
+        raise ValueError(f"bad time {value!r}: expected {CLOCK_FORMS}")
+    try:
+        parsed = parse_time(value.replace(",", "."), Reading.HOURS)
+    except (ArithmeticError, ValueError):  # more digits than a float holds
+        parsed = ParsedTime(None, False, "too many digits", "FOON401")
+    if parsed.seconds is None or not math.isfinite(parsed.seconds):
+        reason = (parsed.error or "too many digits").partition(" (expected")[0]
+        raise ValueError(f"bad time {value!r}: {reason}")
+    return parsed.seconds
+
+
+def format_clock(seconds: float) -> str:
+    """``m:ss.xx`` (or ``h:mm:ss.xx`` past an hour), which :func:`parse_clock` reads back."""
+    if not (math.isfinite(seconds) and seconds >= 0):
+        raise ValueError(f"time must be a non-negative number of seconds, got {seconds!r}")
+    centis = round(seconds * 100)
+    whole, centi = divmod(centis, 100)
+    hours, rest = divmod(whole, 3600)
+    minutes, secs = divmod(rest, 60)
+    if hours:
+        return f"{hours}:{minutes:02d}:{secs:02d}.{centi:02d}"
+    return f"{minutes}:{secs:02d}.{centi:02d}"

@@ -12,7 +12,6 @@ import ast
 import asyncio
 import bisect
 import contextlib
-import math
 import os
 import re
 from collections.abc import AsyncIterator, Iterable, Sequence
@@ -25,12 +24,8 @@ import webvtt
 from webvtt.errors import MalformedCaptionError, MalformedFileError
 
 from ..errors import os_reason
+from ..times import format_clock, parse_clock
 
-PLAIN_TIME_FORMS = "seconds (12.5), m:ss, h:mm:ss or m:ss.xx"
-
-_SECONDS = re.compile(r"(\d+)(?:[.,](\d+))?")
-_MIN_SEC = re.compile(r"(\d+):(\d{2})(?:[.,](\d+))?")
-_HOUR_MIN_SEC = re.compile(r"(\d+):(\d{2}):(\d{2})(?:[.,](\d+))?")
 _VTT_TIMING = re.compile(r"\s*((?:\d+:)?\d{1,2}:\d{1,2}\.\d{1,3})\s*-->")
 
 
@@ -54,41 +49,6 @@ class TimelogError(ValueError):
         self.reason = reason
         where = f"{self.path}:{line}" if line is not None else str(self.path)
         super().__init__(f"{where}: {reason}")
-
-
-# ---------------------------------------------------------------------- times
-
-
-def parse_time(text: str) -> float:
-    """Seconds from ``12.5``, ``m:ss``, ``h:mm:ss`` or ``m:ss.xx``; ValueError if bad."""
-    value = text.strip()
-    if match := _SECONDS.fullmatch(value):
-        return float(f"{match[1]}.{match[2] or 0}")
-    if match := _MIN_SEC.fullmatch(value):
-        minutes, seconds, fraction = int(match[1]), int(match[2]), match[3]
-        hours = 0
-    elif match := _HOUR_MIN_SEC.fullmatch(value):
-        hours, minutes, seconds, fraction = int(match[1]), int(match[2]), int(match[3]), match[4]
-        if minutes >= 60:
-            raise ValueError(f"bad time {value!r}: minutes must be below 60")
-    else:
-        raise ValueError(f"bad time {value!r}: expected {PLAIN_TIME_FORMS}")
-    if seconds >= 60:
-        raise ValueError(f"bad time {value!r}: seconds must be below 60")
-    return hours * 3600 + minutes * 60 + seconds + float(f"0.{fraction or 0}")
-
-
-def format_time(seconds: float) -> str:
-    """``m:ss.xx`` (or ``h:mm:ss.xx`` past an hour), which parse_time reads back."""
-    if not (math.isfinite(seconds) and seconds >= 0):
-        raise ValueError(f"time must be a non-negative number of seconds, got {seconds!r}")
-    centis = round(seconds * 100)
-    whole, centi = divmod(centis, 100)
-    hours, rest = divmod(whole, 3600)
-    minutes, secs = divmod(rest, 60)
-    if hours:
-        return f"{hours}:{minutes:02d}:{secs:02d}.{centi:02d}"
-    return f"{minutes}:{secs:02d}.{centi:02d}"
 
 
 # ---------------------------------------------------------------------- cues
@@ -152,7 +112,7 @@ def parse_plain_line(text: str, *, path: str | os.PathLike[str], line: int) -> C
     separator = "\t" if "\t" in stripped else " "
     time_text, _, note = stripped.partition(separator)
     try:
-        start = parse_time(time_text)
+        start = parse_clock(time_text)
     except ValueError as exc:
         raise TimelogError(path, line, f"{exc} (lines look like '1:05<TAB>text')") from None
     # A marks log line: time, text, file, unit (older logs have the first two only).
@@ -404,7 +364,7 @@ def append_mark(path: str | os.PathLike[str], seconds: float, text: str, *,
     ``file`` and ``unit`` (1-based) say which subgraph file's unit the mark went to.
     """
     try:
-        stamp = format_time(seconds)
+        stamp = format_clock(seconds)
     except (TypeError, ValueError) as exc:
         raise TimelogError(path, None, f"cannot add mark: {exc}") from None
     # One mark, one line: tabs or newlines in the note would break the format.
@@ -429,4 +389,4 @@ def append_mark(path: str | os.PathLike[str], seconds: float, text: str, *,
     except OSError as exc:
         raise TimelogError(path, None, f"cannot write mark: {os_reason(exc)}") from None
     clean_file = " ".join(str(file or "").split()) or None
-    return Cue(parse_time(stamp), None, clean, line, clean_file if unit else None, unit)
+    return Cue(parse_clock(stamp), None, clean, line, clean_file if unit else None, unit)

@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import pytest
 
-from foon_tui.times import Reading, TimeFormat, format_time, infer_format, infer_reading, parse_time
+from foon_tui.times import (
+    Reading,
+    TimeFormat,
+    format_clock,
+    format_time,
+    infer_format,
+    infer_reading,
+    parse_clock,
+    parse_time,
+)
 
 
 @pytest.mark.parametrize("text,reading,seconds", [
@@ -58,3 +67,54 @@ def test_marks_use_the_file_precision():
             reading = Reading.HOURS if fmt is TimeFormat.HMMSS else Reading.HUNDREDTHS
             back = parse_time(format_time(s, fmt), reading).seconds
             assert back == pytest.approx(s, abs=0.5 if fmt is not TimeFormat.MSSXX else 0.006)
+
+
+# --- clock times: a player's clock and timestamp logs -----------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "seconds"),
+    [
+        ("0", 0.0),
+        ("12.5", 12.5),
+        ("1:05", 65.0),
+        ("1:05.25", 65.25),
+        ("75:00", 4500.0),
+        ("1:02:03", 3723.0),
+        ("1:02:03.5", 3723.5),
+        (" 0:07 ", 7.0),
+        ("0:07,5", 7.5),
+    ],
+)
+def test_parse_clock_accepts_each_form(text: str, seconds: float) -> None:
+    assert parse_clock(text) == pytest.approx(seconds)
+
+
+@pytest.mark.parametrize(
+    ("text", "complaint"),
+    [
+        ("abc", "expected seconds"),
+        ("1:75", "seconds 75 in '1:75' are 60 or more"),
+        ("1:5", "expected seconds"),
+        ("1:60:00", "minutes 60 in '1:60:00' are 60 or more"),
+        ("-3", "expected seconds"),
+        ("", "expected seconds"),
+        ("\u0663:05", "expected seconds"),  # an Arabic-Indic digit: ASCII digits only
+        ("9" * 400, "too many digits"),
+        ("1:05:", "expected seconds"),
+    ],
+)
+def test_parse_clock_rejects_with_reason(text: str, complaint: str) -> None:
+    with pytest.raises(ValueError, match=complaint):
+        parse_clock(text)
+
+
+@pytest.mark.parametrize("seconds", [0.0, 5.0, 65.25, 599.99, 3723.5, 0.004])
+def test_format_clock_round_trips(seconds: float) -> None:
+    assert parse_clock(format_clock(seconds)) == pytest.approx(round(seconds, 2))
+
+
+def test_format_clock_shapes() -> None:
+    assert format_clock(65.25) == "1:05.25"
+    assert format_clock(3723.5) == "1:02:03.50"
+    assert format_clock(59.999) == "1:00.00"  # rounding carries into the minute

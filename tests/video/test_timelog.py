@@ -15,13 +15,11 @@ from foon_tui.video.timelog import (
     add_cues,
     append_mark,
     cue_at,
-    format_time,
     load_plain,
     load_srt,
     load_timelog,
     load_vtt,
     marks_path_for,
-    parse_time,
 )
 
 SRT = """\
@@ -53,54 +51,6 @@ def write(tmp_path: Path, name: str, text: str) -> Path:
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     return path
-
-
-# ---------------------------------------------------------------------- times
-
-
-@pytest.mark.parametrize(
-    ("text", "seconds"),
-    [
-        ("0", 0.0),
-        ("12.5", 12.5),
-        ("1:05", 65.0),
-        ("1:05.25", 65.25),
-        ("75:00", 4500.0),
-        ("1:02:03", 3723.0),
-        ("1:02:03.5", 3723.5),
-        (" 0:07 ", 7.0),
-        ("0:07,5", 7.5),
-    ],
-)
-def test_parse_time_accepts_each_form(text: str, seconds: float) -> None:
-    assert parse_time(text) == pytest.approx(seconds)
-
-
-@pytest.mark.parametrize(
-    ("text", "complaint"),
-    [
-        ("abc", "expected seconds"),
-        ("1:75", "seconds must be below 60"),
-        ("1:5", "expected seconds"),
-        ("1:60:00", "minutes must be below 60"),
-        ("-3", "expected seconds"),
-        ("", "expected seconds"),
-    ],
-)
-def test_parse_time_rejects_with_reason(text: str, complaint: str) -> None:
-    with pytest.raises(ValueError, match=complaint):
-        parse_time(text)
-
-
-@pytest.mark.parametrize("seconds", [0.0, 5.0, 65.25, 599.99, 3723.5, 0.004])
-def test_format_time_round_trips(seconds: float) -> None:
-    assert parse_time(format_time(seconds)) == pytest.approx(round(seconds, 2))
-
-
-def test_format_time_shapes() -> None:
-    assert format_time(65.25) == "1:05.25"
-    assert format_time(3723.5) == "1:02:03.50"
-    assert format_time(59.999) == "1:00.00"  # rounding carries into the minute
 
 
 # ---------------------------------------------------------------------- formats
@@ -157,7 +107,7 @@ def test_invalid_utf8_does_not_stop_loading(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("name", "text", "line", "complaint"),
     [
-        ("a.tsv", "1:05\tstir\n1:75\toops\n", 2, "seconds must be below 60"),
+        ("a.tsv", "1:05\tstir\n1:75\toops\n", 2, "seconds 75 in '1:75' are 60 or more"),
         ("a.tsv", "stir the eggs\n", 1, "bad time 'stir'"),
         ("a.srt", SRT.replace("00:00:04,000 -->", "00:00:04,000 ->"), 7, "expected an SRT timing"),
         ("a.srt", "1\n00:00:01,000 --> 00:00:02,000\nA\n\nstray\n", 5, "found 'stray'"),

@@ -28,8 +28,8 @@ from textual.widget import Widget
 from textual.widgets import Static
 
 from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
-from ....video.timelog import TimelogError, append_mark, format_time, marks_path_for
-from ....times import Reading, TimeFormat
+from ....video.timelog import TimelogError, append_mark, marks_path_for
+from ....times import Reading, TimeFormat, format_clock
 from ....video.controller import (
     LOG_SUFFIXES_IN_LOG_DIRS,
     PlayerState,
@@ -66,7 +66,7 @@ class MarkTarget(Protocol):
 
 
 def clock(seconds: float | None) -> str:
-    return format_time(seconds) if seconds is not None and seconds >= 0 else "-:--.--"
+    return format_clock(seconds) if seconds is not None and seconds >= 0 else "-:--.--"
 
 
 class Timeline(Widget):

@@ -27,7 +27,8 @@ from textual.reactive import reactive
 from textual.scroll_view import ScrollView
 from textual.strip import Strip
 
-from ....video.timelog import Cue, LogTail, TimelogError, add_cues, cue_at, format_time, load_timelog
+from ....times import format_clock
+from ....video.timelog import Cue, LogTail, TimelogError, add_cues, cue_at, load_timelog
 
 PLAIN_SUFFIXES_RELOADED = (".srt", ".vtt")
 
@@ -208,7 +209,7 @@ A plain `time<TAB>text` log is followed while another program writes it.
 
     def _measure(self, cues: list[Cue]) -> None:
         for cue in cues:
-            self._time_width = max(self._time_width, len(format_time(cue.start)))
+            self._time_width = max(self._time_width, len(format_clock(cue.start)))
             self._text_width = max(self._text_width, len(_one_line(cue.text)))
 
     def _resize(self) -> None:
@@ -309,7 +310,7 @@ A plain `time<TAB>text` log is followed while another program writes it.
         if row == self.current:
             time_style += Style(bold=True)
         marker = "▶ " if row == self.current else "  "
-        stamp = format_time(cue.start).rjust(self._time_width)
+        stamp = format_clock(cue.start).rjust(self._time_width)
         line = Text(end="")
         line.append(marker, style)
         line.append(stamp, time_style)
