@@ -192,6 +192,26 @@ class ValidationContext:
     def suggest_motion(self, label: str) -> str | None:
         return self._motions.suggest(label)
 
+    def suggest_label(self, label: str) -> str | None:
+        """A vocabulary label ``label`` is plausibly a misspelling of (no exceptions)."""
+        return self._labels.suggest(label)
+
+    def is_unknown_object(self, label: str) -> bool:
+        """An object label outside a vocabulary that has object labels."""
+        return bool(self._labels) and label not in self._labels
+
+    def is_unknown_state(self, label: str) -> bool:
+        return bool(self._states) and label not in self._states
+
+    def is_unknown_motion(self, label: str) -> bool:
+        """A motion outside a vocabulary that has motions (rated motions count as known)."""
+        return self._motion_vocab and label not in self._motions
+
+    @property
+    def checks_objects(self) -> bool:
+        """Whether names in ``[..]``/``{..}`` can be checked: some object names are known."""
+        return self._knows_objects
+
     def knows_object(self, name: str) -> bool:
         return (name in self._labels or name in self._objects
                 or _stem(name) in self._object_stems or name in self._object_heads)
@@ -403,13 +423,13 @@ class _Checker:
             if m is not None:
                 if rates is not None and rates.get(m.label) is None:
                     note("FOON301", m.label, (i, "M"))
-                elif check_words and ctx._motion_vocab and m.label not in ctx._motions:
+                elif check_words and ctx.is_unknown_motion(m.label):
                     note("FOON302", m.label, (i, "M"))
             if not check_words:
                 continue
             for side, objs in (("in", u.inputs), ("out", u.outputs)):
                 for j, o in enumerate(objs):
-                    if ctx._labels and o.label not in ctx._labels:
+                    if ctx.is_unknown_object(o.label):
                         note("FOON302", o.label, (i, side, j, None, "O"))
                     self._state_words(o, i, side, j, file_labels, note)
         for (code, name), (where, count) in first.items():
@@ -419,9 +439,9 @@ class _Checker:
                      note) -> None:
         ctx = self.ctx
         for k, s in enumerate(o.states):
-            if ctx._states and s.label not in ctx._states:
+            if ctx.is_unknown_state(s.label):
                 note("FOON302", s.label, (i, side, j, k, "S"))
-            if not ctx._knows_objects:
+            if not ctx.checks_objects:
                 continue
             for name in s.related or s.ingredients or ():
                 if name not in file_labels and not ctx.knows_object(name):
@@ -458,7 +478,7 @@ class _Checker:
         if self._file_words is None:
             self._file_words = _NearMiss(Counter(
                 o.label for u in self.sub.units for objs in (u.inputs, u.outputs) for o in objs))
-        hint = self._file_words.suggest(name) or ctx._labels.suggest(name)
+        hint = self._file_words.suggest(name) or ctx.suggest_label(name)
         where_text = "in [..]" if kind == "[" else "in {..}"
         fix = f"did you mean '{hint}'?" if hint else \
             "name an object of this file or of the universal FOON"

@@ -544,3 +544,18 @@ def test_help_has_examples(capsys):
         main(["validate", "--help"])
     out = capsys.readouterr().out
     assert "examples:" in out and "--strict" in out and "exit status" in out
+
+
+def test_checker_asks_the_context_public_questions_only():
+    # _Checker may use its own private helpers, never ValidationContext's private fields.
+    import ast
+    import inspect
+
+    import foon_tui.validate as v
+
+    tree = ast.parse(inspect.getsource(v._Checker))
+    private = {ast.unparse(n) for n in ast.walk(tree)
+               if isinstance(n, ast.Attribute) and n.attr.startswith("_")
+               and not n.attr.startswith("__")
+               and not (isinstance(n.value, ast.Name) and n.value.id == "self")}
+    assert not private, f"_Checker reads private fields: {sorted(private)}"
