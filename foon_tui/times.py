@@ -172,14 +172,11 @@ def parse_clock(text: str) -> float:
     """Seconds from ``12.5``, ``m:ss``, ``h:mm:ss`` or ``m:ss.xx``; ValueError if bad."""
     value = text.strip()
     if not _CLOCK.fullmatch(value):
-        raise ValueError(f"bad time {value!r}: expected {CLOCK_FORMS}")
-    try:
-        parsed = parse_time(value.replace(",", "."), Reading.HOURS)
-    except (ArithmeticError, ValueError):  # more digits than a float holds
-        parsed = ParsedTime(None, False, "too many digits", "FOON401")
+        shown = value if len(value) <= 40 else value[:40] + "..."
+        raise ValueError(f"bad time {shown!r}: expected {CLOCK_FORMS}")
+    parsed = parse_time(value.replace(",", "."), Reading.HOURS)
     if parsed.seconds is None or not math.isfinite(parsed.seconds):
-        reason = (parsed.error or "too many digits").partition(" (expected")[0]
-        raise ValueError(f"bad time {value!r}: {reason}")
+        raise ValueError((parsed.error or "malformed time").partition(" (expected")[0])
     return parsed.seconds
 
 

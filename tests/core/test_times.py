@@ -100,7 +100,8 @@ def test_parse_clock_accepts_each_form(text: str, seconds: float) -> None:
         ("-3", "expected seconds"),
         ("", "expected seconds"),
         ("\u0663:05", "expected seconds"),  # an Arabic-Indic digit: ASCII digits only
-        ("9" * 400, "too many digits"),
+        ("9" * 400, "more than 9 digits"),
+        ("x" * 5000, r"^bad time 'x{40}\.\.\.': expected seconds"),
         ("1:05:", "expected seconds"),
     ],
 )
