@@ -323,44 +323,58 @@ def blockers(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued
             i for u in p.producers[o] for i in queued[u]
             if bound[i] == INF and i not in kitchen))
 
-    # Tarjan's algorithm, iterative.
+    out = []
+    for members, bottom in strong_components((goal,), succ):
+        if bottom:
+            out.extend(members)
+    return out
+
+
+def strong_components(roots, succ: Callable[[int], list[int]]) -> list[tuple[list[int], bool]]:
+    """The strongly connected components reachable from ``roots`` (Tarjan's algorithm,
+    iterative), each with its members in the order first reached and whether no edge
+    leaves it (a bottom component)."""
     index: dict[int, int] = {}
     low: dict[int, int] = {}
     comp: dict[int, int] = {}
     stack: list[int] = []
     on_stack: set[int] = set()
     comps: list[list[int]] = []
-    work = [(goal, iter(succ(goal)))]
-    index[goal] = low[goal] = 0
-    stack.append(goal)
-    on_stack.add(goal)
-    while work:
-        v, it = work[-1]
-        w = next(it, None)
-        if w is not None:
-            if w not in index:
-                index[w] = low[w] = len(index)
-                stack.append(w)
-                on_stack.add(w)
-                work.append((w, iter(succ(w))))
-            elif w in on_stack:
-                low[v] = min(low[v], index[w])
+    edges: dict[int, list[int]] = {}
+    for root in roots:
+        if root in index:
             continue
-        work.pop()
-        if work:
-            low[work[-1][0]] = min(low[work[-1][0]], low[v])
-        if low[v] == index[v]:
-            members = []
-            while True:
-                w = stack.pop()
-                on_stack.discard(w)
-                comp[w] = len(comps)
-                members.append(w)
-                if w == v:
-                    break
-            comps.append(members)
-    out = []
-    for c, members in enumerate(comps):
-        if all(comp[w] == c for m in members for w in succ(m)):
-            out.extend(sorted(members, key=index.__getitem__))
-    return out
+        edges[root] = succ(root)
+        work = [(root, iter(edges[root]))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            v, it = work[-1]
+            w = next(it, None)
+            if w is not None:
+                if w not in index:
+                    index[w] = low[w] = len(index)
+                    stack.append(w)
+                    on_stack.add(w)
+                    edges[w] = succ(w)
+                    work.append((w, iter(edges[w])))
+                elif w in on_stack:
+                    low[v] = min(low[v], index[w])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[v])
+            if low[v] == index[v]:
+                members = []
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    comp[w] = len(comps)
+                    members.append(w)
+                    if w == v:
+                        break
+                comps.append(members)
+    return [(sorted(members, key=index.__getitem__),
+             all(comp[w] == c for m in members for w in edges[m]))
+            for c, members in enumerate(comps)]
