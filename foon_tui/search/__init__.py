@@ -7,6 +7,10 @@
     result = search(prepared, goal, kitchen, utensils, rates, "ids")
     result.found, result.unit_count, result.depth, result.to_json()
 
+``search(..., "optimal", objective=..., time_limit=...)`` proves the best executable
+tree (:mod:`foon_tui.search.optimal`); ``alternatives`` gives the K best and
+``suggest_items`` the shopping list for a goal the kitchen cannot make.
+
 ``search`` also takes the :class:`~foon_tui.index.UniversalIndex` itself (a
 PreparedFoon is kept per index) and a plain list of kitchen items. Objects are
 compared by their search identity (:mod:`foon_tui.search.identity`).
@@ -16,7 +20,7 @@ from .algorithms import ALGORITHMS
 from .identity import Identity, identity_of, item_identity, view_of
 from .prepared import Kitchen, PreparedFoon
 from .result import Obj, SearchResult, Source, Step
-from .retrieve import goal_identity, prepare, prepare_kitchen, search
+from .retrieve import alternatives, goal_identity, prepare, prepare_kitchen, search, suggest_items
 
 __all__ = [
     "ALGORITHMS",
@@ -27,11 +31,13 @@ __all__ = [
     "SearchResult",
     "Source",
     "Step",
+    "alternatives",
     "goal_identity",
     "identity_of",
     "item_identity",
     "prepare",
     "prepare_kitchen",
     "search",
+    "suggest_items",
     "view_of",
 ]

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import sys
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from .prepared import INF, PreparedFoon
@@ -27,7 +27,8 @@ from .prepared import INF, PreparedFoon
 Queued = list[tuple[int, ...]]  # per unit, its queued inputs (PreparedFoon.queued)
 
 GREEDY = ("bfs", "gbfs-success", "gbfs-inputs")
-ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")
+PAPER = ("bfs", "ids", "gbfs-success", "gbfs-inputs")  # the paper's four (Tables 2 and 3)
+ALGORITHMS = (*PAPER, "optimal")  # optimal: see foon_tui.search.optimal
 
 
 @dataclass(slots=True)
@@ -43,7 +44,10 @@ class RawTree:
 
 
 def greedy(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
-           algorithm: str, rates: Mapping[str, float]) -> RawTree:
+           algorithm: str, rates: Mapping[str, float],
+           weights: Sequence[int] | None = None) -> RawTree:
+    """``weights``: per unit, what gbfs-inputs minimises (default: its inputs with each
+    ingredient counted, ``PreparedFoon.weight``)."""
     producers = p.producers
     choose: Callable[[list[int]], int]
     if algorithm == "bfs":
@@ -60,7 +64,7 @@ def greedy(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
         def choose(c: list[int]) -> int:
             return c[0] if len(c) == 1 else max(c, key=rate)  # max keeps the first of ties
     elif algorithm == "gbfs-inputs":
-        weight = p.weight.__getitem__
+        weight = (p.weight if weights is None else weights).__getitem__
 
         def choose(c: list[int]) -> int:
             return c[0] if len(c) == 1 else min(c, key=weight)

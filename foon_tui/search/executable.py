@@ -51,9 +51,10 @@ def run_order(units: Iterable[int], kitchen: Collection[int], queued: Queued,
 
 def is_executable(units: Iterable[int], goal: int, kitchen: Collection[int], queued: Queued,
                   makes: Queued) -> bool:
-    if goal in kitchen:
-        return True
-    return goal in run_order(units, kitchen, queued, makes)[1]
+    """Whether all of ``units`` can run, in some order, and the goal is there after."""
+    units = list(dict.fromkeys(units))
+    order, made = run_order(units, kitchen, queued, makes)
+    return len(order) == len(units) and (goal in kitchen or goal in made)
 
 
 def tree_within(units: Iterable[int], goal: int, kitchen: Collection[int], queued: Queued,

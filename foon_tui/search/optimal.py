@@ -61,6 +61,7 @@ class Answer:
     lower_bound: float  # on the best tree's value
     first_seconds: float | None  # when the instant tree was ready
     subgraph_units: int
+    subgraph_objects: int = 0
     cuts: int = 0
     solves: int = 0
     items: list[int] = field(default_factory=list)  # shopping list: objects to add
@@ -297,10 +298,10 @@ def optimal_trees(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
     deadline = started + time_limit
     k = p.kitchen_objects(kitchen)
     if goal in k:
-        return Answer([Tree([], 0.0, True, 0.0)], True, True, 0.0, 0.0, 0)
+        return Answer([Tree([], 0.0, True, 0.0)], True, True, 0.0, 0.0, 0, 0)
     cl = closure(p, kitchen, utensils)
     if not cl.reachable[goal]:
-        return Answer([], False, True, float("inf"), None, 0)
+        return Answer([], False, True, float("inf"), None, 0, 0)
     queued = p.queued(utensils)
     makes = p.unit_makes
     weights = unit_weights(p, objective, table)
@@ -334,4 +335,5 @@ def optimal_trees(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
         alternatives)
     trees = [Tree(units, value, proved, b) for units, _, value, proved, b in found]
     bound = trees[0].lower_bound if trees else float("inf")
-    return Answer(trees, True, finished, bound, first_seconds, len(sub.units), cuts, solves)
+    return Answer(trees, True, finished, bound, first_seconds, len(sub.units),
+                  len(sub.objects), cuts, solves)

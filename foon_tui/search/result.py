@@ -77,7 +77,12 @@ class SearchResult(BaseModel):
 
     goal: Obj
     algorithm: str
-    found: bool
+    found: bool = Field(description="The algorithm returned a tree with every leaf in the "
+                        "kitchen (for the paper's four algorithms, as they define it: the tree "
+                        "may still contain a cycle; see executable).")
+    executable: bool = Field(description="The tree's units can run in some order, each input "
+                             "(utensil rule applied) in the kitchen or made by an earlier "
+                             "unit, and the goal is made.")
     unit_count: int
     depth: int = Field(description="Units on the longest chain from the goal to a leaf.")
     average_success_rate: float | None = Field(
@@ -85,6 +90,23 @@ class SearchResult(BaseModel):
     expanded: int = Field(description="Objects whose producers the search looked up "
                           "(for ids: over all depth limits).")
     missing: list[Obj] = Field(description="Objects neither in the kitchen nor producible.")
+    objective: str | None = Field(default=None, description="optimal: units, success or lex.")
+    optimal: bool | None = Field(default=None, description="optimal: the tree is proved best "
+                                 "(an alternative: proved next best); with no tree, the goal "
+                                 "is proved to have none.")
+    objective_value: float | None = Field(
+        default=None, description="optimal: the tree's value (units: unit count; success: sum "
+        "of -ln(rate); lex: unit count plus that sum over one more than its subgraph total).")
+    lower_bound: float | None = Field(
+        default=None, description="optimal: no executable tree has a lower value.")
+    gap: float | None = Field(
+        default=None, description="optimal: (objective_value - lower_bound) / objective_value; "
+        "0 when proved.")
+    first_seconds: float | None = Field(
+        default=None, description="optimal: when the instant (heuristic) tree was ready.")
+    extra_items: list[Obj] | None = Field(
+        default=None, description="--suggest-items: the fewest objects to add to the kitchen "
+        "for the tree to be executable.")
     seconds: float
 
     # (unit number, numbers of its unmet inputs) in step order, and what turns them into
@@ -128,5 +150,7 @@ class SearchResult(BaseModel):
         return Subgraph(dialect=dialect, units=self.functional_units)
 
 
-CONTRACT_KEYS = ("goal", "algorithm", "found", "units", "unit_count", "depth",
-                 "average_success_rate", "expanded", "missing", "seconds")
+CONTRACT_KEYS = ("goal", "algorithm", "found", "executable", "units", "unit_count", "depth",
+                 "average_success_rate", "expanded", "missing", "objective", "optimal",
+                 "objective_value", "lower_bound", "gap", "first_seconds", "extra_items",
+                 "seconds")

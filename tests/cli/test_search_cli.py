@@ -71,8 +71,9 @@ KITCHEN = [
     {"label": "ladle", "states": [], "ingredients": [], "container": None},
     {"label": "kettle", "states": [], "ingredients": [], "container": None},
 ]
-CONTRACT = {"goal", "algorithm", "found", "units", "unit_count", "depth",
-            "average_success_rate", "expanded", "missing", "seconds"}
+CONTRACT = {"goal", "algorithm", "found", "executable", "units", "unit_count", "depth",
+            "average_success_rate", "expanded", "missing", "objective", "optimal",
+            "objective_value", "lower_bound", "gap", "first_seconds", "extra_items", "seconds"}
 UNIT_KEYS = {"motion", "success_rate", "inputs", "outputs", "source"}
 OBJ_KEYS = {"label", "states", "ingredients", "container"}
 SOUP = ["--goal", "soup", "--state", "cooked", "--container", "pot"]

@@ -65,9 +65,9 @@ def test_every_goal_gives_a_checked_tree(world, depths, algorithm):
                    world["rates"], algorithm)
         data = r.to_json()
         key = obj_key(data["goal"])
-        if algorithm == "ids" and goal.label in NO_ACYCLIC_TREE:
+        if algorithm in ("ids", "optimal") and goal.label in NO_ACYCLIC_TREE:
             assert depths.get(key, INF) == INF, goal.label  # confirmed independently
-            assert not data["found"] and data["units"] == []
+            assert not data["found"] and not data["executable"] and data["units"] == []
             assert [obj_key(m) for m in data["missing"]] == [
                 (lab, frozenset(st), ing, c) for lab, st, ing, c in NO_ACYCLIC_TREE[goal.label]]
             continue
@@ -75,6 +75,9 @@ def test_every_goal_gives_a_checked_tree(world, depths, algorithm):
         problems = check_tree(data, world["universal"], world["kitchen_keys"],
                               world["utensils"], world["rates"])
         assert problems == [], (goal.label, algorithm, problems)
+        assert data["executable"] == (r.blocked_steps == []), (goal.label, algorithm)
+        if algorithm == "optimal":
+            assert data["executable"] and data["optimal"], goal.label
         if algorithm == "ids":
             # The shallowest tree: its depth is the independent minimum, and it runs in order.
             assert data["depth"] == depths[key], goal.label
