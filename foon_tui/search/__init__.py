@@ -17,13 +17,25 @@ compared by their search identity (:mod:`foon_tui.search.identity`).
 """
 
 from .algorithms import ALGORITHMS
+from .algorithms import PAPER as PAPER_ALGORITHMS
 from .identity import Identity, identity_of, item_identity, view_of
+from .optimal import OBJECTIVES
 from .prepared import Kitchen, PreparedFoon
 from .result import Obj, SearchResult, Source, Step
-from .retrieve import alternatives, goal_identity, prepare, prepare_kitchen, search, suggest_items
+from .retrieve import (
+    alternatives,
+    goal_identity,
+    makeable,
+    prepare,
+    prepare_kitchen,
+    search,
+    suggest_items,
+)
 
 __all__ = [
     "ALGORITHMS",
+    "OBJECTIVES",
+    "PAPER_ALGORITHMS",
     "Identity",
     "Kitchen",
     "Obj",
@@ -35,6 +47,7 @@ __all__ = [
     "goal_identity",
     "identity_of",
     "item_identity",
+    "makeable",
     "prepare",
     "prepare_kitchen",
     "search",

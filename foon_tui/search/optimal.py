@@ -191,7 +191,7 @@ class TreeProgram:
         units, items = self.decode(values)
         kitchen = self.kitchen | frozenset(items) if items else self.kitchen
         _, made = run_order(units, kitchen, self.queued, self.makes)
-        ocol, queued, ucol = self.ocol, self.queued, self.ucol
+        ocol, queued = self.ocol, self.queued
         stuck = {o for o in self.sub.objects
                  if values[ocol[o]] and o not in made and o not in kitchen}
         chosen = set(units)

@@ -34,9 +34,34 @@ def figures(result: SearchResult) -> list[tuple[str, str]]:
         ("depth", str(result.depth)),
         ("average success rate", avg_text),
     ]
+    if result.found:
+        out.append(("executable", "yes" if result.executable else "no"))
     if unknown:
         out.append(("unknown motion rates", ", ".join(unknown)))
+    if result.objective is not None:
+        out += optimal_figures(result)
     out += [("expanded", str(result.expanded)), ("time", f"{result.seconds * 1000:.2f} ms")]
+    return out
+
+
+def proof(result: SearchResult) -> str:
+    """``optimal ✓``, ``best found, gap 4.2%`` or ``no executable tree ✓``."""
+    if not result.found:
+        return "no executable tree ✓" if result.optimal else "no tree found in the time limit"
+    if result.optimal:
+        return "optimal ✓"
+    gap = "unknown" if result.gap is None else f"{result.gap:.1%}"
+    return f"best found, gap {gap}"
+
+
+def optimal_figures(result: SearchResult) -> list[tuple[str, str]]:
+    out = [("objective", result.objective or ""), ("proof", proof(result))]
+    if result.objective_value is not None:
+        out.append(("objective value", f"{result.objective_value:.6g}"))
+    if result.lower_bound is not None and not result.optimal:
+        out.append(("lower bound", f"{result.lower_bound:.6g}"))
+    if result.first_seconds is not None:
+        out.append(("first answer", f"{result.first_seconds * 1000:.2f} ms"))
     return out
 
 
@@ -47,12 +72,20 @@ def text_lines(result: SearchResult, files: Sequence[str] = ()) -> list[tuple[st
     if result.found:
         steps = f"{result.unit_count} step{'s' * (result.unit_count != 1)}"
         out.append(("bold", f"Task tree for {goal} ({result.algorithm}): {steps}"))
+        if result.extra_items:
+            n = len(result.extra_items)
+            out.append(("bold yellow", f"Add {n} item{'s' * (n != 1)} to the kitchen:"))
+            out += [("yellow", f"  + {o.describe()}") for o in result.extra_items]
+        elif result.extra_items is not None:
+            out.append(("", "The kitchen has everything: no items to add."))
         if not result.units:
             out.append(("", "The goal is already in the kitchen: nothing to do."))
     else:
         out.append(("bold red", f"Not found: {goal} ({result.algorithm})"))
         out.append(("", MISSING_HEAD))
         out += [("red", f"  - {m.describe()}") for m in result.missing]
+        if result.extra_items is None:
+            out.append(("dim", "(--suggest-items lists the fewest objects to add to the kitchen)"))
         if result.units:
             out.append(("", "Partial tree:"))
     width = len(str(len(result.units)))
@@ -99,6 +132,7 @@ def to_subgraph(result: SearchResult, dialect: str = "unindexed",
              header("Found", "yes" if result.found else "no")]
     heads += [header(name.capitalize(), value) for name, value in figures(result)]
     heads += [header("Missing", m.describe()) for m in result.missing]
+    heads += [header("Add to kitchen", o.describe()) for o in result.extra_items or ()]
     for n, s in enumerate(result.units, 1):
         if s.source.unmet:
             heads.append(header(f"Step {n}", "cannot run in this order; no earlier step makes "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 import weakref
@@ -120,6 +121,20 @@ def suggest_items(foon: UniversalIndex | PreparedFoon, goal: Goal,
     _check("units", time_limit)
     return _locked(foon, lambda p, started: _shopping(
         p, goal, kitchen, utensils, rates, started, time_limit))
+
+
+def makeable(foon: UniversalIndex | PreparedFoon, goal: Goal,
+             kitchen: Kitchen | Iterable[KitchenItem], utensils: Iterable[str] = ()) -> bool:
+    """Whether ``goal`` has an executable tree: the kitchen's forward closure reaches it."""
+    from .closure import closure
+
+    def body(p: PreparedFoon, started: float) -> bool:
+        inp = _Inputs(p, goal, kitchen, utensils, None)
+        if inp.g is None:
+            return inp.ident in inp.kitchen
+        return inp.g in inp.k or closure(p, inp.kitchen, inp.utensils).reachable[inp.g]
+
+    return _locked(foon, body)
 
 
 def _check(objective: str, time_limit: float | None) -> None:
@@ -257,7 +272,7 @@ def _raw_of(p: PreparedFoon, units: list[int], expanded: int) -> algorithms.RawT
 
 
 def _finite(x: float) -> float | None:
-    return x if x == x and abs(x) != float("inf") else None
+    return x if math.isfinite(x) else None
 
 
 def _gap(value: float, bound: float, proved: bool) -> float | None:

@@ -7,6 +7,7 @@ solution. Every variable is binary.
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import threading
@@ -122,9 +123,10 @@ class HighsProgram:
         has = info.primal_solution_status == highspy.SolutionStatus.kSolutionStatusFeasible
         values = [v > 0.5 for v in h.getSolution().col_value] if has else []
         bound = info.mip_dual_bound
+        if not math.isfinite(bound) or abs(bound) > 1e300:
+            bound = float("-inf")
         if status == ms.kOptimal:
             return Outcome("optimal", values, info.objective_function_value,
-                           info.objective_function_value if bound != bound else bound)
+                           info.objective_function_value if bound == float("-inf") else bound)
         return Outcome("feasible" if has else "unknown", values,
-                       info.objective_function_value if has else float("inf"),
-                       bound if bound == bound and abs(bound) < 1e300 else float("-inf"))
+                       info.objective_function_value if has else float("inf"), bound)

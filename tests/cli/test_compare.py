@@ -51,12 +51,15 @@ def test_markdown_tables(files, capsys):
     assert code == 0
     lines = out.splitlines()
     assert lines[0] == "## Unit counts"
-    assert "| goal  | bfs | ids | gbfs-success | gbfs-inputs |" in lines
-    assert "| soup  |   3 |   1 |            3 |           3 |" in lines
-    assert "| broth |   2 |   2 |            2 |           2 |" in lines
+    total = "total (2 goals with an executable tree)"
+    pad = " " * (len(total) - 4)
+    assert f"| goal {pad}| bfs | ids | gbfs-success | gbfs-inputs | optimal |" in lines
+    assert f"| soup {pad}|   3 |   1 |            3 |           3 |       1 |" in lines
+    assert f"| broth{pad}|   2 |   2 |            2 |           2 |       2 |" in lines
+    assert f"| {total} |   5 |   3 |            5 |           5 |       3 |" in lines
     assert "## Average success rate" in lines
-    assert "| soup  | 0.7667 | 0.5000 |       0.7667 |      0.7667 |" in lines
-    assert "| broth | 0.7000 | 0.7000 |       0.7000 |      0.7000 |" in lines
+    assert "| soup  | 0.7667 | 0.5000 |       0.7667 |      0.7667 |  0.5000 |" in lines
+    assert "✗" not in out  # every tree here can run
     assert "kitchen:" in err  # the files used go to stderr
 
 
@@ -67,15 +70,21 @@ def test_csv_has_both_tables(files, capsys):
     assert rows[0] == ["table", "goal", "bfs", "ids"]
     assert ["unit_count", "soup", "3", "1"] in rows
     assert ["average_success_rate", "soup", "0.7667", "0.5000"] in rows
-    assert len(rows) == 5
+    assert ["unit_count", "total", "5", "3"] in rows
+    assert ["executable", "soup", "yes", "yes"] in rows
+    assert len(rows) == 8
 
 
 def test_json_per_goal_and_algorithm(files, capsys):
     code, out, _ = compare(capsys, files, "--format", "json")
     assert code == 0
     data = json.loads(out)
-    assert data["algorithms"] == ["bfs", "ids", "gbfs-success", "gbfs-inputs"]
+    assert data["algorithms"] == ["bfs", "ids", "gbfs-success", "gbfs-inputs", "optimal"]
     soup = data["goals"][0]
+    assert soup["makeable"] and soup["results"]["bfs"]["executable"]
+    assert soup["results"]["optimal"]["optimal"] is True and soup["results"]["bfs"]["optimal"] is None
+    assert data["totals"]["optimal"] == {"units": 3, "goals": 2, "not_executable": 0,
+                                         "not_found": 0}
     assert soup["name"] == "soup" and soup["goal"] == GOALS[0]
     assert soup["results"]["ids"]["unit_count"] == 1 and soup["results"]["ids"]["depth"] == 1
     assert soup["results"]["bfs"]["average_success_rate"] == pytest.approx(2.3 / 3)
@@ -89,8 +98,10 @@ def test_not_found_cells_and_exit_1(files, capsys, tmp_path):
     code, out, _ = compare(capsys, files, "--kitchen", str(tmp_path / "k2.json"),
                            "--algorithm", "bfs", "ids")
     assert code == 1
-    assert "| soup  | not found |         1 |" in out
-    assert "| broth | not found | not found |" in out
+    assert "| soup                                   |       not found |         1 |" in out
+    assert "| broth                                  |       not found | not found |" in out
+    # Only the soup can be made; BFS did not find it.
+    assert "| total (1 goal with an executable tree) | 0 (1 not found) |         1 |" in out
 
 
 def test_an_unknown_goal_is_bad_input(files, capsys, tmp_path):

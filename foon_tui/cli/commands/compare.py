@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import NamedTuple
 
-from .search import InputError, add_table_options, load_inputs
+from .search import InputError, _seconds, add_table_options, load_inputs
 
 EPILOG = """\
 examples:
@@ -14,17 +15,22 @@ examples:
   foon compare --foon universal/ --goals universal/goal_nodes.json --format json > table.json
 
 Prints two tables, goal x algorithm: the number of units in each task tree and the
-average success rate of its motions. A goal an algorithm cannot make shows 'not found'.
---kitchen, --utensils and --motions default as for 'foon search'.
+average success rate of its motions. A goal an algorithm cannot make shows 'not found';
+a tree that is found but cannot run (it has a cycle) is marked ✗ (csv and json: the
+'executable' rows and fields). The 'optimal' column is proved best (else its gap is
+shown). The last row totals each column's unit counts over the goals that have an
+executable tree; a total that counts trees marked ✗, or lacks goals its algorithm did not
+find, says how many. --kitchen, --utensils and --motions default as for 'foon search'.
 
 exit codes: 0 every goal found by every algorithm, 1 some not found, 2 bad input.
 """
 
 NOT_FOUND = "not found"
+NOT_EXECUTABLE = "✗"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search import ALGORITHMS
+    from ...search import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(
@@ -42,6 +48,13 @@ def register(sub: argparse._SubParsersAction) -> None:
                    metavar="ALG", help=f"algorithms to run (default: all: {', '.join(ALGORITHMS)})")
     p.add_argument("--format", choices=("markdown", "csv", "json"), default="markdown",
                    help="output format (default: markdown)")
+    p.add_argument("--objective", choices=OBJECTIVES, default="units",
+                   help="what the optimal column is best at (default: units)")
+    p.add_argument("--time-limit", type=_seconds, default=None, metavar="SECONDS",
+                   help="per goal, for the optimal column (default: 10)")
+    p.add_argument("--inputs-count", choices=("ingredients", "nodes"), default="ingredients",
+                   help="gbfs-inputs: count ingredients one by one (default, the paper's "
+                   "Table 2) or input objects")
     p.set_defaults(func=run)
 
 
@@ -91,7 +104,7 @@ class _Progress:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ...search import ALGORITHMS, Kitchen, search
+    from ...search import ALGORITHMS, Kitchen, makeable, search
     from ...search.goals import GoalError, resolve_item
     from ...tables import TableError, load_object_list
 
@@ -108,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
     names = _names(goals)
     kitchen = Kitchen(tables.kitchen)
     utensils = frozenset(tables.utensils)
-    rows: list[tuple[str, object, dict]] = []  # (name, goal item, {algorithm: result})
+    rows: list[Row] = []
     bad = 0
     progress = _Progress(len(goals) * len(algorithms))
     try:
@@ -118,14 +131,16 @@ def run(args: argparse.Namespace) -> int:
             except GoalError as exc:
                 print(f"{args.goals}: goal {name!r}: {exc}", file=sys.stderr)
                 bad += 1
-                rows.append((name, item, {}))
+                rows.append(Row(name, item, {}, False))
                 progress.advance(len(algorithms))
                 continue
             results = {}
             for alg in algorithms:
-                results[alg] = search(prepared, ident, kitchen, utensils, tables.rates, alg)
+                results[alg] = search(prepared, ident, kitchen, utensils, tables.rates, alg,
+                                      objective=args.objective, time_limit=args.time_limit,
+                                      inputs_count=args.inputs_count)
                 progress.advance()
-            rows.append((name, item, results))
+            rows.append(Row(name, item, results, makeable(prepared, ident, kitchen, utensils)))
     finally:
         progress.stop()
     if args.format == "json":
@@ -139,12 +154,57 @@ def run(args: argparse.Namespace) -> int:
     sys.stdout.write(text)
     if bad:
         return 2
-    return 0 if all(r.found for _, _, res in rows for r in res.values()) else 1
+    return 0 if all(r.found for row in rows for r in row.results.values()) else 1
 
 
-def _cells(rows, algorithms, figure: str) -> list[list[str]]:
+class Row(NamedTuple):
+    name: str
+    item: object
+    results: dict  # algorithm -> SearchResult
+    makeable: bool  # the goal has an executable tree
+
+
+class Total(NamedTuple):
+    units: int
+    goals: int  # goals with an executable tree
+    not_executable: int  # counted trees that cannot run
+    not_found: int  # of those goals, how many the algorithm did not find
+
+    def cell(self) -> str:
+        notes = []
+        if self.not_executable:
+            notes.append(f"{self.not_executable} {NOT_EXECUTABLE}")
+        if self.not_found:
+            notes.append(f"{self.not_found} {NOT_FOUND}")
+        return f"{self.units} ({', '.join(notes)})" if notes else str(self.units)
+
+
+def totals(rows: list[Row], algorithms) -> dict[str, Total]:
+    """Per algorithm, its unit counts summed over the goals that have an executable tree."""
+    out = {}
+    makeable = [row for row in rows if row.makeable]
+    for alg in algorithms:
+        found = [row.results[alg] for row in makeable if row.results[alg].found]
+        out[alg] = Total(sum(r.unit_count for r in found), len(makeable),
+                         sum(not r.executable for r in found), len(makeable) - len(found))
+    return out
+
+
+def _count_cell(r, marks: bool) -> str:
+    text = str(r.unit_count)
+    if not marks:
+        return text
+    if not r.executable:
+        return f"{text} {NOT_EXECUTABLE}"
+    if r.optimal is False:
+        gap = "?" if r.gap is None else f"{r.gap:.0%}"
+        return f"{text} (gap {gap})"
+    return text
+
+
+def _cells(rows, algorithms, figure: str, marks: bool = True) -> list[list[str]]:
     out = []
-    for name, _, results in rows:
+    for name, _, results, _ in rows:
         cells = [name]
         for alg in algorithms:
             r = results.get(alg)
@@ -153,12 +213,19 @@ def _cells(rows, algorithms, figure: str) -> list[list[str]]:
             elif not r.found:
                 cells.append(NOT_FOUND)
             elif figure == "unit_count":
-                cells.append(str(r.unit_count))
+                cells.append(_count_cell(r, marks))
+            elif figure == "executable":
+                cells.append("yes" if r.executable else "no")
             else:
                 v = r.average_success_rate
                 cells.append("n/a" if v is None else f"{v:.4f}")
         out.append(cells)
     return out
+
+
+def _total_name(rows) -> str:
+    n = sum(row.makeable for row in rows)
+    return f"total ({n} goal{'s' * (n != 1)} with an executable tree)"
 
 
 def _markdown(rows, algorithms) -> str:
@@ -175,9 +242,15 @@ def _markdown(rows, algorithms) -> str:
                              for i, w in enumerate(widths)) + "|"
         return [line(head), sep, *(line(r) for r in cells)]
 
-    out = ["## Unit counts", "", *table(_cells(rows, algorithms, "unit_count")), "",
-           "## Average success rate", "", *table(_cells(rows, algorithms, "rate")), ""]
-    unknown = sorted({m for _, _, res in rows for r in res.values() for m in r.unknown_motions})
+    tot = totals(rows, algorithms)
+    counts = _cells(rows, algorithms, "unit_count")
+    counts.append([_total_name(rows), *(tot[a].cell() for a in algorithms)])
+    out = ["## Unit counts", "", *table(counts), ""]
+    if any(not r.executable for row in rows for r in row.results.values() if r.found):
+        out += [(f"{NOT_EXECUTABLE}: found, but not executable (the tree has a cycle: some "
+                 "unit needs what it or a later unit makes)"), ""]
+    out += ["## Average success rate", "", *table(_cells(rows, algorithms, "rate")), ""]
+    unknown = sorted({m for row in rows for r in row.results.values() for m in r.unknown_motions})
     if unknown:
         out += [f"Motions without a rate (left out of the averages): {', '.join(unknown)}", ""]
     return "\n".join(out)
@@ -190,7 +263,11 @@ def _csv(rows, algorithms) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["table", "goal", *algorithms])
-    for table, figure in (("unit_count", "unit_count"), ("average_success_rate", "rate")):
+    for cells in _cells(rows, algorithms, "unit_count", marks=False):
+        w.writerow(["unit_count", *cells])
+    tot = totals(rows, algorithms)
+    w.writerow(["unit_count", "total", *(tot[a].units for a in algorithms)])
+    for table, figure in (("executable", "executable"), ("average_success_rate", "rate")):
         for cells in _cells(rows, algorithms, figure):
             w.writerow([table, *cells])
     return buf.getvalue()
@@ -199,15 +276,18 @@ def _csv(rows, algorithms) -> str:
 def _json(rows, algorithms) -> str:
     import json
 
-    out = {"algorithms": algorithms, "goals": []}
-    for name, item, results in rows:
+    out: dict = {"algorithms": algorithms, "goals": []}
+    for name, item, results, can in rows:
         out["goals"].append({
             "name": name,
             "goal": item.model_dump(mode="json"),
+            "makeable": can,
             "results": {alg: None if (r := results.get(alg)) is None else {
-                "found": r.found, "unit_count": r.unit_count, "depth": r.depth,
-                "average_success_rate": r.average_success_rate, "expanded": r.expanded,
+                "found": r.found, "executable": r.executable, "unit_count": r.unit_count,
+                "depth": r.depth, "average_success_rate": r.average_success_rate,
+                "expanded": r.expanded, "optimal": r.optimal, "gap": r.gap,
                 "seconds": r.seconds,
             } for alg in algorithms},
         })
+    out["totals"] = {alg: t._asdict() for alg, t in totals(rows, algorithms).items()}
     return json.dumps(out, indent=2) + "\n"

@@ -13,12 +13,26 @@ examples:
   foon search --foon universal/ --goal-json goal_nodes.json#macaroni --algorithm gbfs-inputs
   foon search --foon universal/ --goal-json '{"label": "ice", "states": ["crushed", "frozen"],
       "ingredients": [], "container": "drinking glass"}' --format foon > tree.txt
+  foon search --foon universal/ --goal-json goal_nodes.json#macaroni --algorithm optimal
+  foon search --foon universal/ --goal-json goal_nodes.json#macaroni --algorithm optimal \
+      --objective lex --alternatives 3 --time-limit 0.5
+  foon search --foon universal/ --goal-json "goal_nodes.json#whipped cream" --suggest-items
 
 algorithms:
   bfs            the first producer of each object, breadth first
   ids            iterative deepening: the shallowest tree (fewest units on its longest chain)
   gbfs-success   the producer whose motion has the highest success rate
-  gbfs-inputs    the producer with the fewest inputs (a bowl of salt and pepper counts 2)
+  gbfs-inputs    the producer with the fewest inputs (a bowl of salt and pepper counts 2;
+                 --inputs-count nodes counts it 1)
+  optimal        the best executable tree, proved by a 0-1 program (HiGHS): --objective
+                 units (fewest units), success (highest product of success rates; an
+                 unknown rate counts as the lowest in the table) or lex (fewest units,
+                 then the highest product); the best found and its gap after --time-limit
+
+A tree is executable when its units can run in some order, each input in the kitchen or
+made by an earlier unit. The paper's four algorithms may return trees that are not
+(found, but with a cycle); the result says so. --suggest-items answers a goal that
+cannot be made: the fewest objects to add to the kitchen, and the tree they allow.
 
 Objects match by label, plain states, ingredients and container (see 'identity' in the
 README). With --goal alone the label must name one object; otherwise the error lists the
@@ -30,7 +44,7 @@ exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search import ALGORITHMS
+    from ...search import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(
@@ -54,10 +68,59 @@ def register(sub: argparse._SubParsersAction) -> None:
                       "for a file holding one goal or a goal list such as goal_nodes.json")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="bfs",
                    help="retrieval algorithm (default: bfs)")
+    opt = p.add_argument_group("optimal retrieval (--algorithm optimal)")
+    opt.add_argument("--objective", choices=OBJECTIVES, default=None,
+                     help="what the tree is best at (default: units)")
+    opt.add_argument("--time-limit", type=_seconds, default=None, metavar="SECONDS",
+                     help="stop after this long with the best tree found and its gap "
+                     "(default: 10)")
+    opt.add_argument("--alternatives", type=_count, default=None, metavar="K",
+                     help="the K best distinct executable trees, best first")
+    p.add_argument("--suggest-items", action="store_true",
+                   help="the fewest objects to add to the kitchen for the goal to be "
+                   "executable, and the fewest-unit tree they allow (exact; any --algorithm "
+                   "is ignored)")
+    p.add_argument("--inputs-count", choices=("ingredients", "nodes"), default=None,
+                   help="gbfs-inputs: count a bowl's ingredients one by one (default, as in "
+                   "the paper's Table 2) or each input object once (as the course's code)")
     p.add_argument("--format", choices=("text", "json", "foon"), default="text",
                    help="text: numbered steps and figures; json: the result as JSON; "
                    "foon: the tree as a FOON file (default: text)")
     p.set_defaults(func=run)
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return value
+
+
+def _count(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number from 1, got {text!r}")
+    return int(text)
+
+
+def option_errors(args: argparse.Namespace) -> str | None:
+    """Flags given with an algorithm they do not apply to."""
+    optimal_flags = [f for f, v in (("--objective", args.objective),
+                                    ("--time-limit", args.time_limit),
+                                    ("--alternatives", getattr(args, "alternatives", None)))
+                     if v is not None]
+    if args.algorithm != "optimal" and not getattr(args, "suggest_items", False) and optimal_flags:
+        verb = "goes" if len(optimal_flags) == 1 else "go"
+        return f"{' and '.join(optimal_flags)} {verb} with --algorithm optimal"
+    if args.inputs_count is not None and args.algorithm != "gbfs-inputs":
+        return "--inputs-count goes with --algorithm gbfs-inputs"
+    if getattr(args, "suggest_items", False) and (
+            getattr(args, "alternatives", None) or args.objective not in (None, "units")):
+        return "--suggest-items finds the fewest items, then the fewest units: it takes no " \
+               "--objective or --alternatives"
+    return None
 
 
 def add_table_options(p: argparse.ArgumentParser) -> None:
@@ -112,7 +175,13 @@ def run(args: argparse.Namespace) -> int:
         print("foon search: --state, --ingredient and --container go with --goal, "
               "not with --goal-json", file=sys.stderr)
         return 2
-    from ...search import Kitchen, search
+    problem = option_errors(args)
+    if problem is None and args.alternatives and args.format == "foon":
+        problem = "--alternatives gives several trees: use --format text or json"
+    if problem:
+        print(f"foon search: {problem}", file=sys.stderr)
+        return 2
+    from ...search import Kitchen, alternatives, search, suggest_items
     from ...search.goals import GoalError, read_goal_json, resolve, resolve_item
     from ...tables import TableError
 
@@ -126,25 +195,40 @@ def run(args: argparse.Namespace) -> int:
         print(f"foon search: {exc}" if isinstance(exc, GoalError) else str(exc),
               file=sys.stderr)
         return 2
-    result = search(prepared, goal, Kitchen(tables.kitchen), tables.utensils, tables.rates,
-                    args.algorithm)
+    kitchen = Kitchen(tables.kitchen)
+    objective = args.objective or "units"
+    if args.suggest_items:
+        found = [suggest_items(prepared, goal, kitchen, tables.utensils, tables.rates,
+                               time_limit=args.time_limit)]
+    elif args.alternatives:
+        found = alternatives(prepared, goal, kitchen, tables.utensils, tables.rates,
+                             args.alternatives, objective=objective, time_limit=args.time_limit)
+    else:
+        found = [search(prepared, goal, kitchen, tables.utensils, tables.rates, args.algorithm,
+                        objective=objective, time_limit=args.time_limit,
+                        inputs_count=args.inputs_count or "ingredients")]
     files = [f"foon: {', '.join(args.foon)}", *tables.paths.describe()]
     if args.format == "json":
         import json
 
         for line in files:
             print(line, file=sys.stderr)
-        sys.stdout.write(json.dumps(result.to_json(), indent=2) + "\n")
+        data = [r.to_json() for r in found] if args.alternatives else found[0].to_json()
+        sys.stdout.write(json.dumps(data, indent=2) + "\n")
     elif args.format == "foon":
         from ...search.render import to_subgraph
         from ...write import write_text
 
-        sys.stdout.write(write_text(to_subgraph(result, dialect_of(results), files)))
+        sys.stdout.write(write_text(to_subgraph(found[0], dialect_of(results), files)))
     else:
         from ...search.render import print_rich, to_text
 
-        if sys.stdout.isatty():
-            print_rich(result, files)
-        else:
-            sys.stdout.write(to_text(result, files))
-    return 0 if result.found else 1
+        for n, result in enumerate(found):
+            last = n == len(found) - 1
+            if len(found) > 1:
+                sys.stdout.write(f"{'' if n == 0 else chr(10)}── tree {n + 1} of {len(found)}\n")
+            if sys.stdout.isatty():
+                print_rich(result, files if last else ())
+            else:
+                sys.stdout.write(to_text(result, files if last else ()))
+    return 0 if found[0].found else 1
