@@ -322,6 +322,7 @@ class Session:
     def search(self, goal, algorithm: str, kitchen: str | None):
         """Run one search (in a worker thread); ``goal`` is an identity, node or item."""
         from ..search import Kitchen, search
+        from ..search.optimal import INTERACTIVE_TIME_LIMIT
 
         with self.lock:
             k = self._kitchen_cache.get(kitchen) if hasattr(self, "_kitchen_cache") else None
@@ -329,4 +330,5 @@ class Session:
                 if not hasattr(self, "_kitchen_cache"):
                     self._kitchen_cache = {}
                 k = self._kitchen_cache[kitchen] = Kitchen(self.kitchen(kitchen or ""))
-            return search(self.index, goal, k, self.utensils, self.rates, algorithm)
+            return search(self.index, goal, k, self.utensils, self.rates, algorithm,
+                          time_limit=INTERACTIVE_TIME_LIMIT)

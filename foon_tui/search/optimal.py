@@ -41,7 +41,8 @@ from .heuristic import cheapest, tree_of
 from .prepared import Kitchen, PreparedFoon
 
 OBJECTIVES = ("units", "success", "lex")
-DEFAULT_TIME_LIMIT = 10.0  # seconds, for the CLI; the TUI asks for 0.2
+DEFAULT_TIME_LIMIT = 10.0  # seconds, for the CLI
+INTERACTIVE_TIME_LIMIT = 0.2  # the TUI's search pane
 TOLERANCE = 1e-9
 
 
