@@ -5,7 +5,7 @@ made by ``with_unit``/``with_unit_added``/``with_unit_removed``, so the layout
 and the ``raw`` line of every untouched node survive and a save rewrites only
 what changed. A save is atomic (:func:`foon_tui.atomic.write_atomic`) and
 refuses to overwrite a file that changed on disk since it was read (checked by
-mtime, size and SHA-256) unless told to.
+size and SHA-256, whatever the mtime says) unless told to.
 
 A file opens read-only when it cannot be read or decoded, or when writing it
 back would not give the same bytes (the parser could not place a line, e.g. an
@@ -50,18 +50,23 @@ class Fingerprint:
         return cls(st.st_mtime_ns, st.st_size, hashlib.sha256(data).hexdigest())
 
 
-def changed_on_disk(path: Path, seen: Fingerprint | None) -> bool:
-    """True when ``path`` is no longer what was read (or written) as ``seen``."""
+def changed_on_disk(path: Path, seen: Fingerprint | None, *, content: bool = False) -> bool:
+    """True when ``path`` is no longer what was read (or written) as ``seen``.
+
+    The periodic watch trusts an unchanged mtime and size (cheap); ``content=True``,
+    used before a save, always compares SHA-256: ``cp -p`` and rsync rewrite a file
+    with the same size and put its old mtime back.
+    """
     try:
         st = path.stat()
     except OSError:
         return seen is not None  # deleted behind our back
     if seen is None:
         return True  # created behind our back
-    if st.st_mtime_ns == seen.mtime_ns and st.st_size == seen.size:
-        return False
     if st.st_size != seen.size:
         return True
+    if st.st_mtime_ns == seen.mtime_ns and not content:
+        return False
     try:  # touched but maybe not changed (e.g. a checkout of the same content)
         return hashlib.sha256(path.read_bytes()).hexdigest() != seen.sha256
     except OSError:
@@ -161,6 +166,12 @@ class Document:
     @classmethod
     def open(cls, path: Path, display: str | None = None) -> Document:
         shown = display or str(path)
+        from .workspace import input_problem
+
+        if (problem := input_problem(path)) is not None:  # a FIFO would hang, /dev/zero fill
+            doc = cls(path, shown, ParseResult(shown, Subgraph(), [], [], []), None)
+            doc.read_only_reason = problem.removesuffix("; left out")
+            return doc
         try:
             data = path.read_bytes()
         except OSError as exc:
@@ -257,16 +268,16 @@ class Document:
     def text(self) -> str:
         return write_text(self.subgraph)
 
-    def changed_on_disk(self) -> bool:
+    def changed_on_disk(self, *, content: bool = False) -> bool:
         if not self.exists:
             return self.path.exists()
-        return changed_on_disk(self.path, self.fingerprint)
+        return changed_on_disk(self.path, self.fingerprint, content=content)
 
     def save(self, *, force: bool = False) -> ParseResult:
         """Write atomically; raises :class:`ConflictError` when the file changed on disk."""
         if self.read_only:
             raise ReadOnlyError(f"{self.display} is read-only: {self.read_only_reason}")
-        if not force and self.changed_on_disk():
+        if not force and self.changed_on_disk(content=True):
             raise ConflictError(f"{self.display} changed on disk since it was opened")
         data = self.text().encode("utf-8")
         self.path.parent.mkdir(parents=True, exist_ok=True)

@@ -1,11 +1,22 @@
 """The autosave journal: every unsaved edit, on disk, until the file is saved.
 
-One append-only JSON-lines file per open subgraph file, in the workspace's
-journal folder (``.foon/journal`` by default). Each record is self-contained:
-the whole text of the file as edited, the unit being drafted in the editor, and
-the fingerprint of the file on disk the edits started from. After a crash or
-``kill -9`` the last complete record is what the next start offers back; a torn
-last line (killed mid-write) is skipped. A save or a discard deletes the journal.
+Each running app has a journal of its own: a folder ``<instance>/`` (0700) in the
+workspace's journal folder (``.foon/journal`` by default) holding a ``lock`` file
+the app keeps ``flock``-ed while it runs, and one append-only JSON-lines file per
+subgraph file with unsaved edits. Two apps on one workspace so never share or
+delete each other's journal, and the second one is told about the first. After a
+crash or ``kill -9`` the lock is gone with the process: the next start offers the
+unsaved edits of every instance that is no longer running, not only the last one.
+
+Each record is self-contained: the whole text of the file as edited, the unit being
+drafted in the editor, and the fingerprint of the file on disk the edits started
+from. The last complete record of a file is what is offered back; a torn last line
+(killed mid-write) is skipped. Records are untrusted input (the folder may come
+with a cloned workspace): each is checked against :class:`Record`, and its path
+must lie inside the workspace; a file whose last record fails is set aside as
+``NAME.bad-STAMP`` with a message, never fatal. Files are created with
+``O_EXCL | O_NOFOLLOW`` (:mod:`.private`), so a symlink planted at a journal's
+name is never written through. A save or a discard deletes the file's journal.
 
 Edits to the file are written with ``fsync``; keystrokes in the editor (many, and
 cheap to redo) are flushed to the OS only, which a killed process cannot lose.
@@ -13,22 +24,77 @@ cheap to redo) are flushed to the OS only, which a killed process cannot lose.
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
+import math
 import os
 import re
+import secrets
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
-from ..atomic import write_atomic
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
 from ..errors import os_reason
+from . import private
 from .document import Fingerprint
 from .editing import ObjectDraft, StateDraft, UnitDraft
 
 VERSION = 1
 COMPACT_BYTES = 1 << 20  # rewrite a journal as its last record past this size
+LOCK = "lock"
+BAD = ".bad-"  # a journal set aside: NAME.jsonl.bad-STAMP, never read again
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+
+class DraftObject(_Strict):
+    label: str = ""
+    moved: bool = False
+    states: list[tuple[str, str]] = Field(default_factory=list)
+
+
+class DraftRecord(_Strict):
+    index: int | None = Field(None, ge=0)
+    insert_at: int | None = Field(None, ge=0)
+    motion: str = ""
+    start: str = ""
+    end: str = ""
+    inputs: list[DraftObject] = Field(default_factory=list)
+    outputs: list[DraftObject] = Field(default_factory=list)
+
+
+class Record(_Strict):
+    """One journal line: what the app wrote, checked before anything uses it."""
+
+    v: Literal[1]
+    time: float
+    display: str = Field(min_length=1)
+    path: str = Field(min_length=1)
+    base: tuple[int, int, str] | None = None
+    text: str | None = None
+    draft: DraftRecord | None = None
+
+    @field_validator("time", mode="before")
+    @classmethod
+    def _finite(cls, value: Any) -> Any:
+        if isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError("not a finite time")
+        return value
+
+    @field_validator("base")
+    @classmethod
+    def _fingerprint(cls, value: Any) -> Any:
+        if value is not None and not re.fullmatch(r"[0-9a-f]{64}", value[2]):
+            raise ValueError("not a sha-256 fingerprint")
+        return value
 
 
 @dataclass
@@ -82,38 +148,66 @@ def _slug(display: str) -> str:
     return f"{stem}-{hashlib.sha1(display.encode()).hexdigest()[:10]}.jsonl"
 
 
-class Journal:
-    def __init__(self, folder: Path) -> None:
-        self.folder = folder
-        self.error: str | None = None  # why the journal cannot be written, if it cannot
+def _rel(path: Path, root: Path) -> str:
+    return path.resolve().relative_to(root.resolve()).as_posix()
 
+
+class Journal:
+    """This app's journal in ``folder``, for files of the workspace at ``root``."""
+
+    def __init__(self, folder: Path, root: Path) -> None:
+        self.folder = folder
+        self.root = root
+        self.error: str | None = None  # why the journal cannot be written, if it cannot
+        self.problems: list[str] = []  # journals set aside, one line each
+        self.instance = f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}"
+        self.mine = folder / self.instance
+        self._fds: dict[str, int] = {}
+        self._lock: int | None = None
+        try:
+            private.private_dir(folder, root)
+            private.private_dir(self.mine, root)
+            self._lock = private.create(self.mine / LOCK, append=False)
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            os.write(self._lock, f"{os.getpid()}\n".encode())
+        except OSError as exc:
+            self.error = f"cannot keep a journal of unsaved edits: {_reason(exc)}"
+
+    # --- writing: this instance's own files -------------------------------
     def path_for(self, display: str) -> Path:
-        return self.folder / _slug(display)
+        return self.mine / _slug(display)
 
     def record(self, display: str, path: Path, base: Fingerprint | None, text: str | None,
                draft: dict[str, Any] | None, *, durable: bool = True) -> None:
+        if self._lock is None:
+            return  # self.error says why
         rec = {"v": VERSION, "time": time.time(), "display": display, "path": str(path),
                "base": None if base is None else [base.mtime_ns, base.size, base.sha256],
                "text": text, "draft": draft}
         line = (json.dumps(rec, ensure_ascii=False) + "\n").encode("utf-8")
         target = self.path_for(display)
         try:
-            self.folder.mkdir(parents=True, exist_ok=True)
-            if target.exists() and target.stat().st_size > COMPACT_BYTES:
-                write_atomic(target, line)
+            fd = self._fds.get(display)
+            if fd is not None and os.fstat(fd).st_size > COMPACT_BYTES:
+                private.replace(target, line, durable=durable)
+                os.close(self._fds.pop(display))
+                self._fds[display] = os.open(
+                    target, os.O_WRONLY | os.O_APPEND | os.O_NOFOLLOW | os.O_CLOEXEC)
+                self.error = None
                 return
-            fd = os.open(target, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o600)
-            try:
-                os.write(fd, line)
-                if durable:
-                    os.fsync(fd)
-            finally:
-                os.close(fd)
+            if fd is None:
+                fd = self._fds[display] = private.create(target)
+            os.write(fd, line)
+            if durable:
+                os.fsync(fd)
             self.error = None
         except OSError as exc:
-            self.error = f"{target}: cannot write the journal: {os_reason(exc)}"
+            self.error = f"{target}: cannot write the journal: {_reason(exc)}"
 
     def clear(self, display: str) -> None:
+        fd = self._fds.pop(display, None)
+        if fd is not None:
+            os.close(fd)
         try:
             self.path_for(display).unlink()
         except FileNotFoundError:
@@ -121,33 +215,58 @@ class Journal:
         except OSError as exc:
             self.error = f"{self.path_for(display)}: {os_reason(exc)}"
 
-    def last(self, journal: Path) -> JournalEntry | None:
-        """The last complete record of one journal file."""
+    def adopt(self, entry: JournalEntry) -> None:
+        """Take over a restored entry of a stopped instance: into this journal, out of its."""
+        self.record(entry.display, entry.path, entry.base, entry.text, entry.draft)
+        if self.error is None:
+            self.discard(entry)
+
+    def close(self) -> None:
+        """On exit: release the lock; this instance's folder goes if nothing is left in it."""
+        for fd in self._fds.values():
+            os.close(fd)
+        self._fds.clear()
+        if self._lock is None:
+            return
         try:
-            data = journal.read_bytes()
+            if not any(self.mine.glob("*.jsonl")):
+                (self.mine / LOCK).unlink(missing_ok=True)
+                self.mine.rmdir()
         except OSError:
-            return None
-        for raw in reversed(data.splitlines()):
-            try:
-                rec = json.loads(raw)
-            except ValueError:
-                continue  # torn by a kill mid-write
-            if not isinstance(rec, dict) or rec.get("v") != VERSION:
-                continue
-            base = rec.get("base")
-            return JournalEntry(
-                display=rec["display"], path=Path(rec["path"]), text=rec.get("text"),
-                draft=rec.get("draft"),
-                base=Fingerprint(*base) if base else None,
-                time=float(rec.get("time", 0)), journal=journal)
-        return None
+            pass
+        os.close(self._lock)
+        self._lock = None
+
+    # --- reading: the journals of instances no longer running ---------------
+    def others(self) -> list[int]:
+        """Pids of other running apps with a journal in this folder (same workspace)."""
+        return [pid for folder, pid in self._instances() if pid is not None]
+
+    def _instances(self) -> list[tuple[Path, int | None]]:
+        """Every other instance folder, with the pid of its app while it runs, else None."""
+        out = []
+        try:
+            folders = sorted(p for p in self.folder.iterdir()
+                             if p.name != self.instance and p.is_dir() and not p.is_symlink())
+        except OSError:
+            return []
+        for folder in folders:
+            out.append((folder, _running(folder / LOCK)))
+        return out
 
     def pending(self) -> list[JournalEntry]:
-        """Journals holding edits that were never saved, oldest first."""
-        if not self.folder.is_dir():
+        """Unsaved edits of every stopped instance (and older flat journals), oldest first."""
+        if not self.folder.is_dir() or self.folder.is_symlink():
             return []
+        files = sorted(self.folder.glob("*.jsonl"))  # written before journals had instances
+        for folder, pid in self._instances():
+            if pid is None:
+                found = sorted(folder.glob("*.jsonl"))
+                files.extend(found)
+                if not found:
+                    _remove_instance(folder)
         out = []
-        for f in sorted(self.folder.glob("*.jsonl")):
+        for f in files:
             entry = self.last(f)
             if entry is None:
                 continue
@@ -157,15 +276,92 @@ class Journal:
         out.sort(key=lambda e: e.time)
         return out
 
+    def last(self, journal: Path) -> JournalEntry | None:
+        """The last complete, valid record of one journal file; a bad one is set aside."""
+        try:
+            data = private.read(journal)
+        except OSError as exc:
+            return self._set_aside(journal, 0, _reason(exc))
+        lines = data.splitlines()
+        for n in range(len(lines), 0, -1):
+            raw = lines[n - 1]
+            if not raw.strip():
+                continue
+            try:
+                rec = Record.model_validate_json(raw)
+            except ValidationError as exc:
+                err = exc.errors()[0]
+                if err["type"] == "json_invalid":
+                    continue  # torn by a kill mid-write
+                where = ".".join(str(p) for p in err["loc"]) or "record"
+                return self._set_aside(journal, n, f"{where}: {err['msg'].lower()}")
+            path = Path(rec.path)
+            if not path.is_absolute() or not private.inside(path, self.root):
+                return self._set_aside(journal, n, f"path {rec.path!r} is outside the "
+                                       f"workspace {self.root}")
+            base = rec.base
+            return JournalEntry(
+                display=_rel(path, self.root), path=path.resolve(), text=rec.text,
+                draft=rec.draft.model_dump() if rec.draft is not None else None,
+                base=Fingerprint(*base) if base else None, time=rec.time, journal=journal)
+        if lines:
+            return self._set_aside(journal, len(lines), "no complete record")
+        return None
+
+    def _set_aside(self, journal: Path, line: int, reason: str) -> None:
+        aside = journal.with_name(f"{journal.name}{BAD}{time.strftime('%Y%m%d-%H%M%S')}")
+        try:
+            os.replace(journal, aside)
+            done = f"set aside as {aside.name}"
+        except OSError as exc:
+            done = f"could not set it aside: {os_reason(exc)}"
+        self.problems.append(f"{journal}:{max(line, 1)}: bad journal record: {reason}; {done}")
+        return None
+
     def discard(self, entry: JournalEntry) -> None:
         try:
             entry.journal.unlink()
         except OSError:
             pass
+        folder = entry.journal.parent
+        if folder != self.folder and folder != self.mine and not any(folder.glob("*.jsonl")):
+            _remove_instance(folder)
+
+
+def _running(lock: Path) -> int | None:
+    """The pid written in a lock file whose app still holds it; None when it is free."""
+    try:
+        fd = os.open(lock, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError:
+        return None  # no lock (or not a file we would trust): not a running app
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            text = os.read(fd, 32).decode("ascii", "replace").strip()
+            return int(text) if text.isascii() and text.isdigit() else 0
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return None
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+
+
+def _remove_instance(folder: Path) -> None:
+    try:
+        (folder / LOCK).unlink(missing_ok=True)
+        folder.rmdir()
+    except OSError:
+        pass
+
+
+def _reason(exc: OSError) -> str:
+    return str(exc) if isinstance(exc, private.PrivateError) else os_reason(exc)
 
 
 def _same_as_disk(entry: JournalEntry) -> bool:
     try:
-        return entry.path.read_bytes() == entry.text.encode("utf-8")
+        return private.read(entry.path, follow=True) == entry.text.encode("utf-8")
     except OSError:
         return False

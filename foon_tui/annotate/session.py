@@ -22,7 +22,7 @@ from .editing import DraftCheck, UnitDraft, check_draft
 from ..index import UniversalIndex
 from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
 from ..parse import ParseResult, parse_text, read_file, reading_of
-from .workspace import Workspace
+from .workspace import Workspace, input_problem
 
 
 @dataclass
@@ -98,6 +98,8 @@ class Session:
         base: list[str] = []
         for f in self.ws.universal_files():
             shown = self.display(f)
+            if self._refused(f, shown, report):
+                continue
             r = read_file(f, shown)
             report.problems.extend(str(d) for d in r.diagnostics if d.code == "FOON100")
             index.extend(r.subgraph.units)
@@ -107,6 +109,8 @@ class Session:
         results: dict[str, ParseResult] = {}
         for f in self.subgraph_paths():
             shown = self.display(f)
+            if self._refused(f, shown, report):
+                continue
             r = read_file(f, shown)
             results[shown] = r
             index.extend(r.subgraph.units)
@@ -114,17 +118,21 @@ class Session:
             report.units_read += len(r.subgraph.units)
         rates = None
         utensils: list[str] = []
-        if (mf := self.ws.motions_file()) is not None:
+        tables = (self.ws.motions_file(), self.ws.utensils_file())
+        mf, uf = (t if t is None or not self._refused(t, self.display(t), report) else None
+                  for t in tables)
+        if mf is not None:
             try:
                 rates = load_motion_rates(mf)
             except TableError as exc:
                 report.problems.append(str(exc))
-        if (uf := self.ws.utensils_file()) is not None:
+        if uf is not None:
             try:
                 utensils = load_utensils(uf)
             except TableError as exc:
                 report.problems.append(str(exc))
-        kitchens = {self.display(p): p for p in self.ws.kitchen_files()}
+        kitchens = {self.display(p): p for p in self.ws.kitchen_files()
+                    if not self._refused(p, self.display(p), report)}
         for name, p in kitchens.items():
             try:
                 self._kitchens[name] = load_object_list(p)
@@ -145,6 +153,14 @@ class Session:
         self.warm()
         report.seconds = time.perf_counter() - t0
         return report
+
+    @staticmethod
+    def _refused(path: Path, shown: str, report: LoadReport) -> bool:
+        """Leave out (and report) a FIFO, a device or an oversized file instead of reading it."""
+        problem = input_problem(path)
+        if problem is not None:
+            report.problems.append(f"{shown}:1:1: FOON100 {problem}")
+        return problem is not None
 
     @property
     def context(self):
@@ -193,6 +209,11 @@ class Session:
             name += ".txt"
         path = self.ws.new_file_dir / name if "/" not in name else self.ws.path(name)
         shown = self.display(path)
+        from .private import inside
+
+        if not inside(path, self.ws.root):  # '../x', or a symlinked folder in a clone
+            raise ValueError(f"{shown}: outside the workspace {self.ws.root}; "
+                             "new files go inside it")
         if path.exists() or shown in self.documents:
             raise FileExistsError(f"{shown} already exists; open it with ctrl+o instead")
         doc = Document.new(path, shown, dialect=dialect or self.ws.config.editor.dialect,

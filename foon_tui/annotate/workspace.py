@@ -215,6 +215,27 @@ def parse_config(text: str, path: str = CONFIG_NAME) -> Config:
         raise ConfigError(path, _line_of_key(text, loc), 1, msg) from None
 
 
+# Folders the app writes into: a workspace's foon.toml may not point them elsewhere.
+WRITTEN_FOLDERS = (("journal", "dir"), ("editor", "new_files"))
+
+
+def check_written_folders(config: Config, root: Path, text: str, path: str) -> None:
+    """Refuse ``[journal] dir`` and ``[editor] new_files`` that lead outside ``root``
+    (by ``..`` or an absolute path; a symlink in the way is caught where the folder is used)."""
+    top = os.path.normpath(os.path.abspath(root))
+    for section, key in WRITTEN_FOLDERS:
+        value = getattr(getattr(config, section), key)
+        folder = os.path.normpath(os.path.join(top, os.path.expanduser(value)))
+        if os.path.commonpath([top, folder]) == top:
+            continue
+        line = _line_of_key(text, (section, key))
+        row = text.splitlines()[line - 1] if text.splitlines() else ""
+        col = row.index("=") + 1 if "=" in row else 0
+        col += len(row[col:]) - len(row[col:].lstrip()) + 1
+        raise ConfigError(path, line, col, f"setting '{section}.{key}': {value!r} is outside "
+                          "the workspace; the app writes only inside it (use a folder in it)")
+
+
 def load_config(root: Path) -> Config:
     path = root / CONFIG_NAME
     if not path.is_file():
@@ -223,7 +244,32 @@ def load_config(root: Path) -> Config:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(str(path), 1, 1, f"cannot read: {exc}") from None
-    return parse_config(text, str(path))
+    config = parse_config(text, str(path))
+    check_written_folders(config, root, text, str(path))
+    return config
+
+
+# The largest input file the app reads (a FOON, a table, a kitchen), so that a
+# foon.toml naming /dev/zero or a huge file cannot exhaust memory.
+MAX_INPUT_BYTES = 256 << 20
+
+
+def input_problem(path: Path, limit: int = MAX_INPUT_BYTES) -> str | None:
+    """Why ``path`` must not be read (a FIFO, device or folder, or too big), else None.
+
+    Reading a FIFO blocks forever and a device like /dev/zero never ends.
+    """
+    import stat
+
+    try:
+        st = path.stat()
+    except OSError:
+        return None  # the reader reports a missing or unreadable file itself
+    if not stat.S_ISREG(st.st_mode):
+        return "not a regular file (a FIFO, device or folder); left out"
+    if st.st_size > limit:
+        return f"{st.st_size} bytes, over the {limit >> 20} MiB limit for an input file; left out"
+    return None
 
 
 def is_workspace(folder: Path) -> bool:
@@ -319,8 +365,10 @@ class Workspace:
 
     @property
     def journal_dir(self) -> Path:
+        from .private import inside
+
         d = self.path(self.config.journal.dir)
-        if _writable(d):
+        if _writable(d) and inside(d, self.root):  # not through a symlink planted in a clone
             return d
         # A read-only workspace still gets a journal, in the user's state folder.
         digest = hashlib.sha1(str(self.root.resolve()).encode()).hexdigest()[:12]

@@ -22,7 +22,6 @@ foon.toml otherwise).
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Iterable
 from functools import partial
@@ -109,7 +108,7 @@ class FoonApp(VideoActions, App):
         self.video_enabled = video
         self.video_headless = video_headless  # mpv without a window or sound (tests)
         self.session = Session(workspace)
-        self.journal = Journal(workspace.journal_dir) if journal else None
+        self.journal = Journal(workspace.journal_dir, workspace.root) if journal else None
         self.doc: Document | None = None
         self.cursor_blink_enabled = cursor_blink
         self.watch_interval = watch_interval
@@ -223,12 +222,10 @@ class FoonApp(VideoActions, App):
         ws = self.workspace
         if ws.initial_file is not None:
             return ws.initial_file
-        try:
-            last = json.loads(ws.state_file.read_text()).get("last_file")
-            if last and ws.path(last).is_file():
-                return ws.path(last)
-        except (OSError, ValueError, AttributeError):
-            pass
+        from ..annotate.state import last_file
+
+        if (last := last_file(ws)) is not None:
+            return last
         files = self.session.subgraph_paths()
         return files[0] if files else None
 
@@ -262,8 +259,12 @@ class FoonApp(VideoActions, App):
             self.refresh_units()
         for note in self.workspace.notes:
             self.log(note)
+        if self.journal is not None:
+            self._journal_notices()
         if self.journal is not None and self.offer_restore:
             pending = self.journal.pending()
+            for problem in self.journal.problems:
+                self.notify(problem, severity="warning", timeout=15)
             if pending:
                 self.push_screen(restore_dialog(pending), partial(self._restore, pending))
 
@@ -318,14 +319,10 @@ class FoonApp(VideoActions, App):
                         severity="warning", timeout=8)
 
     def _remember_file(self, doc: Document) -> None:
-        if not doc.exists:
-            return
-        try:
-            f = self.workspace.state_file
-            f.parent.mkdir(parents=True, exist_ok=True)
-            f.write_text(json.dumps({"last_file": doc.display}))
-        except OSError:
-            pass
+        if doc.exists:
+            from ..annotate.state import remember_file
+
+            remember_file(self.workspace, doc.display)
 
     def refresh_units(self, keep: int | None = None) -> None:
         """Re-check the open file and redraw its unit list with the markers."""
@@ -564,7 +561,7 @@ class FoonApp(VideoActions, App):
         if not doc.dirty:
             self.notify(f"{doc.display}: no changes to save", timeout=2)
             return
-        if doc.changed_on_disk():
+        if doc.changed_on_disk(content=True):
             self._ask_conflict(doc)
             return
         self._start_save(doc, force=False)
@@ -698,13 +695,31 @@ class FoonApp(VideoActions, App):
             self._journal_timer.stop()
         self._journal_timer = self.set_timer(0.3, partial(self._journal, durable=False))
 
+    def _journal_notices(self) -> None:
+        j = self.journal
+        if j.error:
+            self.notify(j.error, severity="error", timeout=15)
+        pids = j.others()
+        if pids:
+            self.notify(f"Another foon tui (pid {', '.join(map(str, pids))}) has this workspace "
+                        "open. Each keeps its own journal; a save over the other's asks first.",
+                        severity="warning", timeout=15)
+
+    def on_unmount(self) -> None:
+        if self.journal is not None:
+            self.journal.close()
+
     def _restore(self, entries, answer: str | None) -> None:
         if answer != "restore":
             for e in entries:
                 self.journal.discard(e)
             return
         shown = None
+        newest = {e.display: e for e in entries}  # oldest first: the last one wins
         for e in entries:
+            if newest[e.display] is not e:  # another instance's older edits: kept beside
+                self._restore_beside(e)
+                continue
             doc = self.session.documents.get(e.display)
             if doc is None:
                 if e.path.exists():
@@ -728,6 +743,7 @@ class FoonApp(VideoActions, App):
                 self._drafts[doc.display] = (draft, index if like else None,
                                              e.draft.get("insert_at"), True)
             shown = doc
+            self.journal.adopt(e)
         if shown is not None:
             if shown is self.doc:
                 self.doc = None  # show it afresh, with its restored draft
@@ -735,6 +751,28 @@ class FoonApp(VideoActions, App):
             self._journal(durable=True)
             self.notify(f"Restored unsaved edits of {shown.display}; ctrl+s saves them",
                         timeout=6)
+
+    def _restore_beside(self, entry) -> None:
+        """Older unsaved edits of a file another instance also had: a copy beside it."""
+        if entry.text is None:
+            self.journal.discard(entry)  # only a draft, superseded by the newer edits
+            return
+        copy = conflict_copy_path(entry.path, time.strftime(
+            "%Y%m%d-%H%M%S", time.localtime(entry.time)))
+        try:
+            from ..annotate.private import PrivateError, inside
+
+            if not inside(copy.parent, self.workspace.root):
+                raise PrivateError(f"{copy.parent} resolves outside the workspace")
+            copy.parent.mkdir(parents=True, exist_ok=True)
+            with open(copy, "x", encoding="utf-8") as f:  # never over an existing file
+                f.write(entry.text)
+        except OSError as exc:
+            self.notify(f"{copy}: not written: {exc.strerror or exc}", severity="error")
+            return
+        self.journal.discard(entry)
+        self.notify(f"Older unsaved edits of {entry.display} ({entry.when}) are in "
+                    f"{self.session.display(copy)}", timeout=10)
 
     # --- files -----------------------------------------------------------------
     def action_open_file(self) -> None:
@@ -769,7 +807,7 @@ class FoonApp(VideoActions, App):
         try:
             doc = self.session.new_document(spec["name"], source=spec["source"],
                                             dialect=spec["dialect"])
-        except FileExistsError as exc:
+        except (FileExistsError, ValueError) as exc:
             self.notify(str(exc), severity="error")
             return
         self.show_document(doc)

@@ -109,6 +109,23 @@ def test_conflicts_are_found_by_size_mtime_and_hash(tmp_path):
     assert changed_on_disk(path, doc.fingerprint)
 
 
+def test_a_same_size_rewrite_with_the_old_mtime_is_a_conflict(tmp_path):
+    """``cp -p`` or rsync: new bytes, same size, the old mtime put back."""
+    path = tmp_path / "a.txt"
+    path.write_bytes(b"//\nO1\tegg\t1\nM1\tcrack\nO1\tegg\t0\n//\n")
+    doc = Document.open(path, "a.txt")
+    st = path.stat()
+    path.write_bytes(path.read_bytes().replace(b"crack", b"break"))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert path.stat().st_mtime_ns == doc.fingerprint.mtime_ns
+    assert changed_on_disk(path, doc.fingerprint, content=True)
+    assert doc.changed_on_disk(content=True)
+    doc.remove_unit(0)
+    with pytest.raises(ConflictError):
+        doc.save()
+    assert b"break" in path.read_bytes()
+
+
 def test_keep_both_copy_names():
     from pathlib import Path
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import tomllib
+from pathlib import Path
 
 import pytest
 from tests.helpers.app import demo_copy
@@ -136,3 +138,80 @@ def test_keymap_ids_are_unique_and_checked():
     keymap, warnings = check_keymap({"save": " f10 , ctrl+s", "sav": "f2", "undo": ""})
     assert keymap == {"save": "f10,ctrl+s"}
     assert len(warnings) == 2 and "unknown binding id 'sav'" in warnings[0]
+
+
+HOSTILE = Path(__file__).parents[1] / "fixtures" / "hostile"
+
+
+@pytest.mark.parametrize(("name", "where", "setting"), [
+    ("foon-journal-outside.toml", "foon.toml:5:7:", "journal.dir"),
+    ("foon-new-files-outside.toml", "foon.toml:3:15:", "editor.new_files"),
+])
+def test_folders_the_app_writes_to_must_lie_in_the_workspace(tmp_path, capsys, name, where,
+                                                              setting):
+    root = demo_copy(tmp_path)
+    (root / "foon.toml").write_bytes((HOSTILE / name).read_bytes())
+    with pytest.raises(ConfigError) as exc:
+        open_workspace(root)
+    assert str(exc.value).endswith(f"{where} setting '{setting}': " + str(exc.value).split(
+        f"'{setting}': ", 1)[1]) and "outside the workspace" in str(exc.value)
+    assert str(exc.value).startswith(str(root / "foon.toml") + where[len("foon.toml"):])
+    assert main(["tui", str(root)]) == 2
+    assert "outside the workspace" in capsys.readouterr().err
+
+
+def test_a_planted_symlink_does_not_carry_the_journal_outside(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    root = demo_copy(tmp_path)
+    victim = tmp_path / "victim"
+    victim.mkdir()
+    (root / ".foon").symlink_to(victim)  # as a cloned repository can carry it
+    ws = open_workspace(root)
+    assert ws.journal_dir.is_relative_to(tmp_path / "state")
+
+
+def test_new_files_never_land_outside_the_workspace(tmp_path):
+    from foon_tui.annotate.session import Session
+
+    root = demo_copy(tmp_path)
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    (root / "planted").symlink_to(outside)
+    session = Session(open_workspace(root))
+    for name in ("../escape.txt", "planted/x.txt"):
+        with pytest.raises(ValueError, match="outside the workspace"):
+            session.new_document(name)
+    assert list(outside.iterdir()) == []
+    assert session.new_document("fine.txt").path == root.resolve() / "subgraphs" / "fine.txt"
+
+
+def test_devices_fifos_and_huge_files_are_left_out_with_a_message(tmp_path):
+    """``universal = ["/dev/zero"]`` and a FIFO: the load ends, in bounded memory."""
+    import os
+    import subprocess
+    import sys
+
+    root = demo_copy(tmp_path)
+    (root / "foon.toml").write_bytes((HOSTILE / "foon-universal-dev-zero.toml").read_bytes())
+    os.mkfifo(root / "universal" / "pipe.txt")
+    os.mkfifo(root / "subgraphs" / "fifo.txt")
+    script = (
+        "import resource, sys\n"
+        "resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))\n"
+        "from foon_tui.annotate.session import Session\n"
+        "from foon_tui.annotate.workspace import open_workspace\n"
+        "from foon_tui.annotate.document import Document\n"
+        "s = Session(open_workspace(sys.argv[1]))\n"
+        "r = s.load()\n"
+        "print('\\n'.join(r.problems))\n"
+        "print('files', r.files, 'units', len(s.index))\n"
+        "print('fifo:', Document.open(s.ws.root / 'subgraphs/fifo.txt').read_only_reason)\n")
+    out = subprocess.run([sys.executable, "-c", script, str(root)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    lines = out.stdout.splitlines()
+    assert "/dev/zero:1:1: FOON100 not a regular file (a FIFO, device or folder); left out" in lines
+    assert any(line.startswith("universal/pipe.txt:1:1: FOON100 not a regular") for line in lines)
+    assert any(line.startswith("subgraphs/fifo.txt:1:1: FOON100 not a regular") for line in lines)
+    assert "files 3 units 16" in lines  # the real subgraph files still load
+    assert "fifo: not a regular file (a FIFO, device or folder)" in lines

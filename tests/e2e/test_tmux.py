@@ -169,7 +169,10 @@ def test_kill_9_and_restore_from_the_journal(session):
     t.wait_for("Unit 1 of 4")
     t.keys("F2", "Delete")  # delete the first unit: an unsaved edit
     t.wait_for("3 units")
-    time.sleep(0.5)
+    journal = t.root / ".foon/journal"
+    end = time.monotonic() + 10  # the edit is journalled before it is killed
+    while not any(f.stat().st_size for f in journal.glob("*.jsonl")) and time.monotonic() < end:
+        time.sleep(0.1)
     os.kill(t.pid(), signal.SIGKILL)
     end = time.monotonic() + 10
     while t.alive() and time.monotonic() < end:
@@ -180,9 +183,14 @@ def test_kill_9_and_restore_from_the_journal(session):
     t.keys("Enter")
     t.wait_for("3 units")
     t.keys("C-s")
-    text = wait_file(t.root / "subgraphs/green_tea.txt", "M12\tboil")
-    assert "fill" not in text and text == before.split("//\n", 2)[0] + "//\n" + \
-        before.split("//\n", 2)[2]
+    # The saved file without unit 1: wait for that content itself ("boil" was there before).
+    head, _first, rest = before.split("//\n", 2)
+    expected = head + "//\n" + rest
+    end = time.monotonic() + 20
+    while path.read_text() != expected and time.monotonic() < end:
+        time.sleep(0.2)
+    text = path.read_text()
+    assert "fill" not in text and text == expected
 
 
 def children_named(parent: int, name: str) -> list[int]:

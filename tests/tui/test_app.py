@@ -6,7 +6,7 @@ import json
 import os
 
 import pytest
-from tests.helpers.app import build, demo_copy, settle
+from tests.helpers.app import build, demo_copy, settle, until
 
 from foon_tui.parse import read_file
 from foon_tui.validate import validate
@@ -158,8 +158,7 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         assert "20 units" in str(app.query_one("#counts").render())
         assert "1 new to the universal FOON" in str(app.query_one("#merge-status").render())
         assert not app.doc.dirty
-        assert not (root / ".foon" / "journal").exists() or not any(
-            (root / ".foon" / "journal").iterdir())
+        assert not list((root / ".foon" / "journal").glob("*/*.jsonl"))
 
 
 async def test_search_uses_the_unit_just_saved(tmp_path):
@@ -255,6 +254,24 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         assert app.session.display(copies[0]) in app.session.results
 
 
+async def test_a_copy_with_the_old_mtime_is_not_overwritten(tmp_path):
+    """``cp -p theirs green_tea.txt``: same size, the old mtime; ctrl+s must ask."""
+    root = demo_copy(tmp_path)
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        path = root / "subgraphs/green_tea.txt"
+        st = path.stat()
+        theirs = path.read_bytes().replace(b"0:02\t0:09", b"0:03\t0:09")
+        path.write_bytes(theirs)
+        os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+        await type_in(pilot, ("motion", "end"), "0:08")
+        await pilot.press("ctrl+s")
+        await settle(pilot)
+        assert app.screen.id == "conflict-dialog"
+        assert path.read_bytes() == theirs
+
+
 @pytest.mark.parametrize("answer", ["reload", "overwrite", "cancel"])
 async def test_file_changed_on_disk_other_answers(tmp_path, answer):
     root = demo_copy(tmp_path)
@@ -303,8 +320,9 @@ async def test_kill_and_restore_from_the_journal(tmp_path):
         await pilot.press("ctrl+r")  # apply the unit (not saved)
         await settle(pilot)
         await type_in(pilot, ("motion", "start"), "2:29")  # and an edit in progress
-        await pilot.pause(0.5)  # the journal is written 0.3 s after a keystroke
-        journal = list((root / ".foon" / "journal").glob("*.jsonl"))
+        await until(pilot, lambda: app.journal.path_for(EGGS).is_file()
+                    and b"2:29" in app.journal.path_for(EGGS).read_bytes(), "the journal")
+        journal = list((root / ".foon" / "journal").glob("*/*.jsonl"))
         assert len(journal) == 1
         # the app dies here: no save, no quit dialog (the tmux test does a real kill -9)
         app.exit()
@@ -325,7 +343,7 @@ async def test_kill_and_restore_from_the_journal(tmp_path):
         await settle(pilot)
         text = (root / EGGS).read_text()
         assert "M14\tsprinkle\t2:29\t2:35" in text
-        assert not list((root / ".foon" / "journal").glob("*.jsonl"))
+        assert not list((root / ".foon" / "journal").glob("*/*.jsonl"))
 
 
 async def test_discarding_the_journal_keeps_the_file(tmp_path):
@@ -344,7 +362,7 @@ async def test_discarding_the_journal_keeps_the_file(tmp_path):
         await pilot.click("#choice-discard")
         await settle(pilot)
         assert len(app2.doc.units) == 4 and not app2.doc.dirty
-        assert not list((root / ".foon" / "journal").glob("*.jsonl"))
+        assert not list((root / ".foon" / "journal").glob("*/*.jsonl"))
 
 
 async def test_undo_redo_delete_and_move(tmp_path):
@@ -607,3 +625,55 @@ async def test_palette_runs_actions_by_name(tmp_path):
         await pilot.press("enter")
         await settle(pilot)
         assert app.doc.display == EGGS
+
+
+def notices(app) -> list[str]:
+    return [str(n.message) for n in app._notifications]
+
+
+async def test_a_second_instance_is_warned_and_both_journals_are_restored(tmp_path):
+    """Two apps on one workspace (issue 14, item 5): each journals apart; after both
+    die, the next start offers both, the newest in the editor and the other beside it."""
+    from foon_tui.annotate.journal import Journal
+
+    root = demo_copy(tmp_path)
+    path = root / "subgraphs/green_tea.txt"
+    before = path.read_text()
+    other = Journal(root / ".foon" / "journal", root)  # the first app, still running
+    other.record("subgraphs/green_tea.txt", path.resolve(), None,
+                 before.replace("boil", "simmer"), None)
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        assert any(n.startswith("Another foon tui (pid ") for n in notices(app))
+        assert app.screen.id != "restore-dialog"  # a running app's edits are its own
+        app.units_pane.units_list.focus()
+        await pilot.press("delete")
+        await until(pilot, lambda: app.journal.path_for("subgraphs/green_tea.txt").is_file(),
+                    "the journal")
+        app.exit()
+    other.close()  # both gone now, neither saved
+    app2 = build(root)
+    async with app2.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        assert app2.screen.id == "restore-dialog"
+        await pilot.press("enter")
+        await settle(pilot)
+        assert len(app2.doc.units) == 3 and app2.doc.dirty  # the newest: the deletion
+        [copy] = (root / ".foon" / "conflicts").glob("green_tea.mine-*.txt")
+        assert copy.read_text() == before.replace("boil", "simmer")
+        assert path.read_text() == before
+    assert len(list((root / ".foon" / "journal").glob("*/*.jsonl"))) == 1  # adopted, unsaved
+
+
+async def test_a_malformed_journal_does_not_stop_the_app(tmp_path):
+    root = demo_copy(tmp_path)
+    dead = root / ".foon" / "journal" / "old"
+    dead.mkdir(parents=True)
+    (dead / "x.jsonl").write_text('{"v": 1, "time": "soon", "display": 7}\n')
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        assert app.screen.id != "restore-dialog" and app.doc is not None
+        assert any("bad journal record" in n for n in notices(app))
+    assert list(dead.glob("x.jsonl.bad-*"))

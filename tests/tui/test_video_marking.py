@@ -184,8 +184,10 @@ async def test_seek_frame_step_go_to_start_and_reconnect(workspace: Path) -> Non
         assert first is not None and first.pid is not None
         os.kill(first.pid, signal.SIGKILL)
         await until(pilot, lambda: not pane.state.connected, "the loss")
+        # The real condition: the new mpv back at 1.0 (it reports 0.0 before the seek).
         await until(pilot, lambda: pane.controller.process is not first and pane.state.connected
-                    and pane.state.loaded and pane.state.time_pos is not None, "mpv again")
+                    and pane.state.loaded and pane.state.time_pos is not None
+                    and abs(pane.state.time_pos - 1.0) <= 0.1, "mpv again, back at 1.0")
         assert await pane.controller.client.time_pos() == pytest.approx(1.0, abs=0.1)
         assert await keys(pilot, pane, "alt+l") == pytest.approx(2.0, abs=0.1)
 
