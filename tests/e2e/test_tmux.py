@@ -171,7 +171,7 @@ def test_kill_9_and_restore_from_the_journal(session):
     t.wait_for("3 units")
     journal = t.root / ".foon/journal"
     end = time.monotonic() + 10  # the edit is journalled before it is killed
-    while not any(f.stat().st_size for f in journal.glob("*.jsonl")) and time.monotonic() < end:
+    while not any(f.stat().st_size for f in journal.glob("*/*.jsonl")) and time.monotonic() < end:
         time.sleep(0.1)
     os.kill(t.pid(), signal.SIGKILL)
     end = time.monotonic() + 10
@@ -181,7 +181,7 @@ def test_kill_9_and_restore_from_the_journal(session):
     t.start()
     t.wait_for("Restore unsaved edits?")
     t.keys("Enter")
-    t.wait_for("3 units")
+    t.wait_for("Restored unsaved edits")  # the dialog is gone and the edits are back
     t.keys("C-s")
     # The saved file without unit 1: wait for that content itself ("boil" was there before).
     head, _first, rest = before.split("//\n", 2)
@@ -190,7 +190,7 @@ def test_kill_9_and_restore_from_the_journal(session):
     while path.read_text() != expected and time.monotonic() < end:
         time.sleep(0.2)
     text = path.read_text()
-    assert "fill" not in text and text == expected
+    assert "fill" not in text and text == expected, t.run("capture-pane", "-p", "-t", t.name)
 
 
 def children_named(parent: int, name: str) -> list[int]:
