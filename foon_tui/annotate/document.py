@@ -166,14 +166,15 @@ class Document:
     @classmethod
     def open(cls, path: Path, display: str | None = None) -> Document:
         shown = display or str(path)
-        from .workspace import input_problem
+        from ..errors import FoonError
+        from ..limits import read_input
 
-        if (problem := input_problem(path)) is not None:  # a FIFO would hang, /dev/zero fill
-            doc = cls(path, shown, ParseResult(shown, Subgraph(), [], [], []), None)
-            doc.read_only_reason = problem.removesuffix("; left out")
-            return doc
         try:
-            data = path.read_bytes()
+            data = read_input(path)  # a FIFO would hang, /dev/zero fill the memory
+        except FoonError as exc:
+            doc = cls(path, shown, ParseResult(shown, Subgraph(), [], [], []), None)
+            doc.read_only_reason = exc.message
+            return doc
         except OSError as exc:
             from ..parse import read_file
 

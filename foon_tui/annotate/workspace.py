@@ -249,26 +249,27 @@ def load_config(root: Path) -> Config:
     return config
 
 
-# The largest input file the app reads (a FOON, a table, a kitchen), so that a
-# foon.toml naming /dev/zero or a huge file cannot exhaust memory.
-MAX_INPUT_BYTES = 256 << 20
-
-
-def input_problem(path: Path, limit: int = MAX_INPUT_BYTES) -> str | None:
-    """Why ``path`` must not be read (a FIFO, device or folder, or too big), else None.
-
-    Reading a FIFO blocks forever and a device like /dev/zero never ends.
-    """
+def input_problem(path: Path) -> str | None:
+    """Why ``path`` must not be read (a FIFO, device or folder, or over the input size
+    limit of :mod:`foon_tui.limits`), else None: a FIFO blocks forever, /dev/zero never
+    ends. For readers that do not go through :func:`foon_tui.limits.read_input`."""
     import stat
+
+    from ..errors import FoonError
+    from ..limits import DEFAULT_MAX_INPUT_MB, kind_of, max_input_bytes
 
     try:
         st = path.stat()
     except OSError:
         return None  # the reader reports a missing or unreadable file itself
     if not stat.S_ISREG(st.st_mode):
-        return "not a regular file (a FIFO, device or folder); left out"
+        return f"{kind_of(st.st_mode)}, not a regular file; left out"
+    try:
+        limit = max_input_bytes()
+    except FoonError:
+        limit = DEFAULT_MAX_INPUT_MB << 20
     if st.st_size > limit:
-        return f"{st.st_size} bytes, over the {limit >> 20} MiB limit for an input file; left out"
+        return f"larger than the {limit / 1024 / 1024:g} MB input limit; left out"
     return None
 
 

@@ -195,6 +195,7 @@ def test_devices_fifos_and_huge_files_are_left_out_with_a_message(tmp_path):
     (root / "foon.toml").write_bytes((HOSTILE / "foon-universal-dev-zero.toml").read_bytes())
     os.mkfifo(root / "universal" / "pipe.txt")
     os.mkfifo(root / "subgraphs" / "fifo.txt")
+    os.mkfifo(root / "kitchens" / "fifo.json")  # the table readers read whatever they get
     script = (
         "import resource, sys\n"
         "resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))\n"
@@ -210,8 +211,12 @@ def test_devices_fifos_and_huge_files_are_left_out_with_a_message(tmp_path):
                          text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]
     lines = out.stdout.splitlines()
-    assert "/dev/zero:1:1: FOON100 not a regular file (a FIFO, device or folder); left out" in lines
-    assert any(line.startswith("universal/pipe.txt:1:1: FOON100 not a regular") for line in lines)
-    assert any(line.startswith("subgraphs/fifo.txt:1:1: FOON100 not a regular") for line in lines)
+    assert "/dev/zero:1:1: FOON100 a character device, not a regular file; left out" in lines
+    assert "universal/pipe.txt:1:1: FOON100 a FIFO (named pipe), not a regular file; left out" \
+        in lines
+    assert "subgraphs/fifo.txt:1:1: FOON100 a FIFO (named pipe), not a regular file; left out" \
+        in lines
+    assert "kitchens/fifo.json:1:1: FOON100 a FIFO (named pipe), not a regular file; left out" \
+        in lines
     assert "files 3 units 16" in lines  # the real subgraph files still load
-    assert "fifo: not a regular file (a FIFO, device or folder)" in lines
+    assert any(line.startswith("fifo: a FIFO (named pipe), not a regular file") for line in lines)
