@@ -14,7 +14,7 @@ import sys
 from .. import __version__
 
 # Order is the order shown in ``foon --help``.
-COMMANDS = ("validate", "merge", "schema", "search", "compare", "init", "tui")
+COMMANDS = ("validate", "merge", "schema", "search", "compare", "export", "stats", "init", "tui")
 
 EPILOG = """\
 examples:

@@ -56,16 +56,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         epilog=EPILOG,
     )
     add_table_options(p)
-    goal = p.add_argument_group("goal (give --goal or --goal-json)")
-    goal.add_argument("--goal", metavar="LABEL", help="the goal object's label")
-    goal.add_argument("--state", action="append", default=[], metavar="S",
-                      help="a plain state of the goal (repeat for several)")
-    goal.add_argument("--ingredient", action="append", default=[], metavar="I",
-                      help="an ingredient of the goal (repeat for several)")
-    goal.add_argument("--container", metavar="C", help="the goal's container")
-    goal.add_argument("--goal-json", metavar="JSON",
-                      help="a goal as a JSON object, or FILE, FILE#INDEX (from 0) or FILE#LABEL "
-                      "for a file holding one goal or a goal list such as goal_nodes.json")
+    add_goal_options(p, "goal (give --goal or --goal-json)")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="bfs",
                    help="retrieval algorithm (default: bfs)")
     opt = p.add_argument_group("optimal retrieval (--algorithm optimal)")
@@ -83,10 +74,53 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--inputs-count", choices=("ingredients", "nodes"), default=None,
                    help="gbfs-inputs: count a bowl's ingredients one by one (default, as in "
                    "the paper's Table 2) or each input object once (as the course's code)")
-    p.add_argument("--format", choices=("text", "json", "foon"), default="text",
+    p.add_argument("--format", choices=("text", "json", "foon", *TREE_EXPORTS), default="text",
                    help="text: numbered steps and figures; json: the result as JSON; "
-                   "foon: the tree as a FOON file (default: text)")
+                   "foon: the tree as a FOON file; dot, graphml, pddl: the tree as for "
+                   "'foon export --to' (default: text)")
+    p.add_argument("-o", "--output", metavar="OUT",
+                   help="with --format dot/graphml: file to write; pddl: folder for "
+                   "domain.pddl and problem.pddl (default: stdout)")
     p.set_defaults(func=run)
+
+
+TREE_EXPORTS = ("dot", "graphml", "pddl")
+
+
+def add_goal_options(p: argparse.ArgumentParser, title: str) -> None:
+    goal = p.add_argument_group(title)
+    goal.add_argument("--goal", metavar="LABEL", help="the goal object's label")
+    goal.add_argument("--state", action="append", default=[], metavar="S",
+                      help="a plain state of the goal (repeat for several)")
+    goal.add_argument("--ingredient", action="append", default=[], metavar="I",
+                      help="an ingredient of the goal (repeat for several)")
+    goal.add_argument("--container", metavar="C", help="the goal's container")
+    goal.add_argument("--goal-json", metavar="JSON",
+                      help="a goal as a JSON object, or FILE, FILE#INDEX (from 0) or FILE#LABEL "
+                      "for a file holding one goal or a goal list such as goal_nodes.json")
+
+
+def goal_usage_error(args: argparse.Namespace, command: str, required: bool) -> str | None:
+    """Why the goal flags do not fit together, or None."""
+    if (required or args.goal_json) and bool(args.goal) == bool(args.goal_json):
+        return (f"foon {command}: give the goal with --goal LABEL [--state S ...] or with "
+                "--goal-json JSON (one of them)")
+    if args.goal_json and (args.state or args.ingredient or args.container):
+        return (f"foon {command}: --state, --ingredient and --container go with --goal, "
+                "not with --goal-json")
+    if not args.goal and not args.goal_json and (args.state or args.ingredient
+                                                 or args.container):
+        return f"foon {command}: --state, --ingredient and --container need --goal"
+    return None
+
+
+def goal_from_args(args: argparse.Namespace, prepared):
+    """The goal identity the flags name; raises GoalError or TableError."""
+    from ...search.goals import read_goal_json, resolve, resolve_item
+
+    if args.goal_json:
+        return resolve_item(prepared, read_goal_json(args.goal_json))
+    return resolve(prepared, args.goal, args.state, args.ingredient, args.container)
 
 
 def _seconds(text: str) -> float:
@@ -167,30 +201,25 @@ def dialect_of(results) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    if bool(args.goal) == bool(args.goal_json):
-        print("foon search: give the goal with --goal LABEL [--state S ...] or with "
-              "--goal-json JSON (one of them)", file=sys.stderr)
-        return 2
-    if args.goal_json and (args.state or args.ingredient or args.container):
-        print("foon search: --state, --ingredient and --container go with --goal, "
-              "not with --goal-json", file=sys.stderr)
+    problem = goal_usage_error(args, "search", required=True)
+    if problem:
+        print(problem, file=sys.stderr)
         return 2
     problem = option_errors(args)
-    if problem is None and args.alternatives and args.format == "foon":
+    if problem is None and args.alternatives and args.format not in ("text", "json"):
         problem = "--alternatives gives several trees: use --format text or json"
+    if problem is None and args.output and args.format not in TREE_EXPORTS:
+        problem = f"-o goes with --format {'/'.join(TREE_EXPORTS)}"
     if problem:
         print(f"foon search: {problem}", file=sys.stderr)
         return 2
     from ...search import Kitchen, alternatives, search, suggest_items
-    from ...search.goals import GoalError, read_goal_json, resolve, resolve_item
+    from ...search.goals import GoalError
     from ...tables import TableError
 
     try:
         prepared, tables, results = load_inputs(args)
-        if args.goal_json:
-            goal = resolve_item(prepared, read_goal_json(args.goal_json))
-        else:
-            goal = resolve(prepared, args.goal, args.state, args.ingredient, args.container)
+        goal = goal_from_args(args, prepared)
     except (InputError, GoalError, TableError) as exc:
         print(f"foon search: {exc}" if isinstance(exc, GoalError) else str(exc),
               file=sys.stderr)
@@ -208,6 +237,11 @@ def run(args: argparse.Namespace) -> int:
                         objective=objective, time_limit=args.time_limit,
                         inputs_count=args.inputs_count or "ingredients")]
     files = [f"foon: {', '.join(args.foon)}", *tables.paths.describe()]
+    if args.format in TREE_EXPORTS:
+        from .export import export_tree
+
+        return (export_tree(found[0], prepared, goal, tables, args)
+                or (0 if found[0].found else 1))
     if args.format == "json":
         import json
 

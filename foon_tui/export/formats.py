@@ -1,0 +1,66 @@
+"""One entry point for every export format: units in, bytes (or PDDL files) out."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+from ..model import FunctionalUnit, KitchenItem
+from ..search.identity import Identity
+from . import FORMATS, RENDERED
+
+PDDL_FILES = ("domain.pddl", "problem.pddl")
+
+
+@dataclass
+class Exported:
+    data: bytes = b""  # every format but pddl
+    files: dict[str, bytes] = field(default_factory=dict)  # pddl: domain.pddl, problem.pddl
+    notes: list[str] = field(default_factory=list)  # for stderr
+
+    def joined(self) -> bytes:
+        """What goes to stdout: the data, or the PDDL files one after the other."""
+        if not self.files:
+            return self.data
+        parts = [f";;;; {name}\n".encode() + text for name, text in self.files.items()]
+        return b"\n".join(parts)
+
+
+def export(units: Sequence[FunctionalUnit], fmt: str, *, goals: Iterable[Identity] = (),
+           rates: Mapping[str, float] | None = None, title: str = "FOON",
+           clusters: bool = False, kitchen: Iterable[KitchenItem] = (),
+           utensils: Iterable[str] = (), pddl_style: str = "availability",
+           prune: bool = False) -> Exported:
+    """``units`` (with provenance) in format ``fmt`` (one of :data:`FORMATS`)."""
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown format {fmt!r}; choose from {', '.join(FORMATS)}")
+    goals = list(goals)
+    if fmt == "pddl":
+        from .pddl import to_pddl
+
+        task = to_pddl(units, kitchen, goals, utensils, style=pddl_style, prune=prune)
+        skipped = len(units) - len(task.actions)
+        notes = [f"pddl: {len(task.actions)} actions ({pddl_style} style)"
+                 + (f"; {skipped} units left out (they make nothing"
+                    + (" or cannot help make the goal)" if prune else ")") if skipped else "")]
+        return Exported(files={"domain.pddl": task.domain.encode(),
+                               "problem.pddl": task.problem.encode()}, notes=notes)
+    from .graph import build
+
+    graph = build(units, goals=goals, rates=rates)
+    if fmt == "graphml":
+        from .networks import to_graphml
+
+        return Exported(to_graphml(graph))
+    if fmt == "json-graph":
+        from .networks import to_json_graph
+
+        return Exported(to_json_graph(graph).encode())
+    from .dot import to_dot
+
+    source = to_dot(graph, title=title, clusters=clusters)
+    if fmt in RENDERED:
+        from .render import render
+
+        return Exported(render(source, fmt))
+    return Exported(source.encode())
