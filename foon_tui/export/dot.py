@@ -75,8 +75,8 @@ def to_dot(graph: FoonGraph, *, title: str = "FOON", clusters: bool = False) -> 
     out = [
         "digraph foon {",
         f"  graph [rankdir=TB, label={_quoted(title)}, labelloc=t, fontname=\"Helvetica\"];",
-        '  node [shape=ellipse, fontname="Helvetica", fontsize=11, style=filled, '
-        'fillcolor="#e8f1fb", color="#2b5d8a"];',
+        ('  node [shape=ellipse, fontname="Helvetica", fontsize=11, style=filled, '
+         'fillcolor="#e8f1fb", color="#2b5d8a"];'),
         '  edge [color="#555555", arrowsize=0.7];',
     ]
     objects = list(graph.objects.values())
@@ -88,7 +88,7 @@ def to_dot(graph: FoonGraph, *, title: str = "FOON", clusters: bool = False) -> 
         loose = []
         for m in graph.motions:
             first = next((p.file for p in m.provenance if p.file), None)
-            (by_file[first] if first in by_file else loose).append(m)
+            by_file.get(first, loose).append(m)
         placed = set()
         for n, f in enumerate(files):
             own = [v for v in objects if v.files == [f]]

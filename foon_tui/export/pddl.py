@@ -219,9 +219,9 @@ def to_pddl(units: Sequence[FunctionalUnit], kitchen: Iterable[KitchenItem | Ide
     return PddlTask(domain, problem, units, [u + 1 for u in chosen], style)
 
 
-def _header(name: str, kind: str) -> list[str]:
-    return [f"; {kind} written by foon-tui (foon export --to pddl); names: see "
-            "foon_tui.export.pddl"]
+def _header(kind: str) -> list[str]:
+    note = "names: see foon_tui.export.pddl (encode_name / decode_name)"
+    return [f"; {kind} written by foon-tui (foon export --to pddl); {note}"]
 
 
 def _action(p: PreparedFoon, u: int, pre: list[str], eff: list[str]) -> list[str]:
@@ -251,10 +251,10 @@ def _availability(p: PreparedFoon, chosen: list[int], queued, kitchen: frozenset
         used.setdefault(g, None)
     init = [i for i in used if i in kitchen]
     consts = [f"    {encode_name(i):<40} {_comment(_describe(i))}" for i in used]
-    domain = [*_header(name, "domain"), f"(define (domain {name})",
+    domain = [*_header("domain"), f"(define (domain {name})",
               "  (:requirements :strips)", "  (:constants", *consts, "  )",
               "  (:predicates (available ?o))", *actions, ")"]
-    problem = [*_header(name, "problem"), f"(define (problem {name}-task)",
+    problem = [*_header("problem"), f"(define (problem {name}-task)",
                f"  (:domain {name})",
                "  (:init " + "\n         ".join(f"(available {encode_name(i)})" for i in init)
                + ")",
@@ -317,10 +317,10 @@ def _objects(p: PreparedFoon, chosen: list[int], queued, kitchen: frozenset[Iden
     consts = [f"    {_lead(label):<32} {_comment(label)}" for label in labels]
     preds = ["    (in ?a ?b)", "    (on ?a ?b)", "    (under ?a ?b)",
              *[f"    (is-{s} ?a)" for s in states]]
-    domain = [*_header(name, "domain"), f"(define (domain {name})",
+    domain = [*_header("domain"), f"(define (domain {name})",
               "  (:requirements :strips)", "  (:constants", *consts, "  )",
               "  (:predicates", *preds, "  )", *actions, ")"]
-    problem = [*_header(name, "problem"), f"(define (problem {name}-task)",
+    problem = [*_header("problem"), f"(define (problem {name}-task)",
                f"  (:domain {name})",
                "  (:init " + "\n         ".join(init) + ")",
                f"  (:goal {_fmt(goal_atoms, '  ') if goal_atoms else '(and)'}))"]
