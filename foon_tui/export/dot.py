@@ -8,7 +8,8 @@ the goal is filled gold with a thick border. ``clusters=True`` boxes each source
 file's motions (and the objects only that file uses).
 
 Labels are untrusted text: they go into HTML-like labels with every character
-escaped (``&<>"'`` as entities, control characters dropped), and vertex names are
+escaped (``&<>"'`` as entities, backslashes doubled so that Graphviz's ``\\N``-style
+escapes stay text, control characters dropped), and vertex names are
 our own ids, so nothing in a file can end a string, add attributes or name a file
 for Graphviz to read.
 """
@@ -25,7 +26,8 @@ _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
 
 def escape(text: str) -> str:
     """Text for an HTML-like Graphviz label: entities for markup, no control characters."""
-    return html.escape(_CONTROL.sub("", text.replace("\t", " ").replace("\n", " ")), quote=True)
+    clean = html.escape(_CONTROL.sub("", text.replace("\t", " ").replace("\n", " ")), quote=True)
+    return clean.replace("\\", "\\\\")  # Graphviz expands \N, \G ... even in HTML labels
 
 
 def _quoted(text: str) -> str:
