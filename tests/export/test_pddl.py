@@ -255,6 +255,14 @@ def test_course_goal_plan_is_an_executable_tree_of_the_foon(label, course, tmp_p
         r = search(index, goal, Kitchen(kitchen), utensils, rates, alg)
         if r.found and not r.blocked_steps:
             assert len(plan) <= r.unit_count, alg
+    # Where the optimal retrieval proves its tree best, the shortest plan has its size.
+    best = search(index, goal, Kitchen(kitchen), utensils, rates, "optimal", objective="units",
+                  time_limit=30)
+    assert best.found
+    if best.optimal:
+        assert best.unit_count == len(plan), (best.unit_count, plan)
+    else:
+        assert len(plan) <= best.unit_count
     if label in BRUTE_FORCE:
         candidates = [universal_unit(task.units[n - 1]) for n in task.actions]
         brute = minimal_units(universal, k, obj_key(result["goal"]), set(utensils),
@@ -275,4 +283,5 @@ def test_course_goal_without_executable_tree_has_no_plan(label, course, tmp_path
     task = to_pddl(units, kitchen, [goal], utensils, prune=True)
     plan, _ = solve(task.domain, task.problem, tmp_path)
     assert plan is None
-    assert not search(index, goal, Kitchen(kitchen), utensils, rates, "ids").found
+    for alg in ("ids", "optimal"):
+        assert not search(index, goal, Kitchen(kitchen), utensils, rates, alg).found
