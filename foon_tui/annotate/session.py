@@ -340,8 +340,26 @@ class Session:
 
         return Obj.of_view(view_of(obj)).describe()
 
-    def search(self, goal, algorithm: str, kitchen: str | None):
-        """Run one search (in a worker thread); ``goal`` is an identity, node or item."""
+    def file_foon(self, doc: Document):
+        """A PreparedFoon of ``doc``'s units alone, as they are now (saved or not)."""
+        from ..search import PreparedFoon
+
+        with self.lock:
+            cached = getattr(self, "_file_foon", None)
+            if cached is not None and cached[0] is doc.subgraph:
+                return cached[1]
+            index = UniversalIndex()  # deduplicates, as the universal FOON does
+            index.extend(doc.subgraph.units)
+            prepared = PreparedFoon(index)
+            self._file_foon = (doc.subgraph, prepared)
+            return prepared
+
+    def search(self, goal, algorithm: str, kitchen: str | None, *,
+               only: Document | None = None):
+        """Run one search (in a worker thread); ``goal`` is an identity, node or item.
+
+        ``only``: search that file's units (and the kitchen) instead of the universal FOON.
+        """
         from ..search import Kitchen, search
         from ..search.optimal import INTERACTIVE_TIME_LIMIT
 
@@ -351,5 +369,6 @@ class Session:
                 if not hasattr(self, "_kitchen_cache"):
                     self._kitchen_cache = {}
                 k = self._kitchen_cache[kitchen] = Kitchen(self.kitchen(kitchen or ""))
-            return search(self.index, goal, k, self.utensils, self.rates, algorithm,
+            foon = self.index if only is None else self.file_foon(only)
+            return search(foon, goal, k, self.utensils, self.rates, algorithm,
                           time_limit=INTERACTIVE_TIME_LIMIT)

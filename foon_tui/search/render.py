@@ -86,6 +86,8 @@ def text_lines(result: SearchResult, files: Sequence[str] = ()) -> list[tuple[st
         out += [("red", f"  - {m.describe()}") for m in result.missing]
         if result.extra_items is None:
             out.append(("dim", "(--suggest-items lists the fewest objects to add to the kitchen)"))
+        if result.blocked_by is not None:
+            out.append(("yellow", result.blocked_by.describe()))
         if result.units:
             out.append(("", "Partial tree:"))
     width = len(str(len(result.units)))

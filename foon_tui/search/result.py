@@ -56,6 +56,54 @@ class Source(BaseModel):
         "has no executable order here (e.g. a unit that consumes its own output).")
 
 
+class UnitRef(BaseModel):
+    """A unit named by its motion and where it was written."""
+
+    model_config = ConfigDict(frozen=True)
+
+    motion: str
+    file: str | None = None
+    line: int | None = None
+
+    def describe(self) -> str:
+        return f"{self.motion} ({self.file or '?'}:{self.line or 0})"
+
+
+class BlockedLink(BaseModel):
+    """On the way from the goal to what blocked it: an object and the unit used for it."""
+
+    object: Obj
+    unit: UnitRef
+    others: int = Field(description="Other units that make the object.")
+
+
+class Blocked(BaseModel):
+    """Why nothing was found: the first object the search could not get, how it got there."""
+
+    object: Obj
+    chain: list[BlockedLink] = Field(
+        default_factory=list, description="From the goal down: each object on the way and "
+        "the unit the search used for it.")
+    tried: list[UnitRef] = Field(
+        default_factory=list, description="Units that make the object, all of which need "
+        "something that cannot be made (empty: no unit makes it).")
+
+    def describe(self) -> str:
+        """One line for people, e.g. for the search pane."""
+        what = self.object.describe()
+        if self.tried:
+            text = f"blocked by {what}: tried " + ", ".join(u.describe() for u in self.tried)
+        else:
+            text = f"blocked by {what}: no unit makes it and the kitchen lacks it"
+        if self.chain:
+            last = self.chain[-1]
+            text += f"; needed by {last.unit.describe()} for {last.object.describe()}"
+            if last.others:
+                text += (" (1 other unit makes it)" if last.others == 1
+                         else f" ({last.others} other units make it)")
+        return text
+
+
 class Step(BaseModel):
     """One unit of the tree (steps are shared between results: they are frozen)."""
 
@@ -107,6 +155,8 @@ class SearchResult(BaseModel):
     extra_items: list[Obj] | None = Field(
         default=None, description="--suggest-items: the fewest objects to add to the kitchen "
         "for the tree to be executable.")
+    blocked_by: Blocked | None = Field(None, description="Not found: the first object that "
+                                       "blocked the tree and the units tried for it.")
     seconds: float
 
     # (unit number, numbers of its unmet inputs) in step order, and what turns them into
@@ -153,4 +203,4 @@ class SearchResult(BaseModel):
 CONTRACT_KEYS = ("goal", "algorithm", "found", "executable", "units", "unit_count", "depth",
                  "average_success_rate", "expanded", "missing", "objective", "optimal",
                  "objective_value", "lower_bound", "gap", "first_seconds", "extra_items",
-                 "seconds")
+                 "blocked_by", "seconds")

@@ -13,6 +13,7 @@ from ..index import UniversalIndex
 from ..model import KitchenItem, MotionRates, ObjectNode
 from . import algorithms, optimal  # optimal imports its solver only when it solves
 from .executable import is_executable
+from .explain import blocked_by
 from .identity import Identity, item_identity, view_of
 from .order import execution_order
 from .prepared import Kitchen, PreparedFoon
@@ -358,6 +359,8 @@ def _present(p: PreparedFoon, goal: Identity, algorithm: str, raw: algorithms.Ra
         seconds=0.0,
         **extra,
     )
+    if not raw.found and g is not None:
+        result.blocked_by = blocked_by(p, raw, g, kitchen, queued, pres)
     result._plan = tuple(order)
     result._presenter = pres
     result.seconds = time.perf_counter() - started

@@ -73,7 +73,8 @@ KITCHEN = [
 ]
 CONTRACT = {"goal", "algorithm", "found", "executable", "units", "unit_count", "depth",
             "average_success_rate", "expanded", "missing", "objective", "optimal",
-            "objective_value", "lower_bound", "gap", "first_seconds", "extra_items", "seconds"}
+            "objective_value", "lower_bound", "gap", "first_seconds", "extra_items", "blocked_by",
+            "seconds"}
 UNIT_KEYS = {"motion", "success_rate", "inputs", "outputs", "source"}
 OBJ_KEYS = {"label", "states", "ingredients", "container"}
 SOUP = ["--goal", "soup", "--state", "cooked", "--container", "pot"]
@@ -110,6 +111,7 @@ def test_not_found_exits_1_and_lists_the_missing(foon_dir, capsys):
                        "--state", "cooked", "--ingredient", "carrot", "--container", "pot")
     assert code == 1
     assert "Not found" in out and "- carrot (chopped)" in out
+    assert "blocked by carrot (chopped): no unit makes it and the kitchen lacks it" in out
 
 
 def test_json_has_exactly_the_contract_fields(foon_dir, capsys):
@@ -122,6 +124,7 @@ def test_json_has_exactly_the_contract_fields(foon_dir, capsys):
     assert isinstance(data["unit_count"], int) and isinstance(data["depth"], int)
     assert isinstance(data["expanded"], int) and isinstance(data["seconds"], float)
     assert isinstance(data["average_success_rate"], float) and data["missing"] == []
+    assert data["blocked_by"] is None
     assert set(data["goal"]) == OBJ_KEYS
     assert data["goal"] == {"label": "soup", "states": ["cooked"], "ingredients": [],
                             "container": "pot"}
