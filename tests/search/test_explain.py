@@ -6,52 +6,13 @@ import json
 from pathlib import Path
 
 import pytest
+from tests.helpers.sandwich import BASE, GOAL, KITCHEN, RECIPE
 
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import open_workspace
 from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.search import Kitchen, PreparedFoon, search
-
-# FOON.txt's earlier unit makes the plate with bread from *sliced* bread.
-BASE = """\
-//
-O\tbread
-S\tsliced
-O\tplate
-S\tempty
-M\tplace
-O\tplate
-S\tcontains\t{bread}
-//
-"""
-RECIPE = """\
-# Source:\tsandwich.mp4
-//
-O1\tbread\t1
-S1\twhole
-O2\tplate\t0
-S2\tempty
-M1\tplace\t0:01\t0:03
-O2\tplate\t0
-S3\tcontains\t{bread}
-//
-O3\tcheese\t1
-S4\tin\t[packet]
-O2\tplate\t0
-S3\tcontains\t{bread}
-M1\tplace\t0:04\t0:06
-O4\tsandwich\t0
-S5\tcontains\t{bread,cheese}
-//
-"""
-KITCHEN = [  # exactly the recipe's inputs
-    {"label": "bread", "states": ["whole"], "ingredients": [], "container": None},
-    {"label": "plate", "states": ["empty"], "ingredients": [], "container": None},
-    {"label": "cheese", "states": [], "ingredients": [], "container": "packet"},
-]
-GOAL = KitchenItem(label="sandwich", ingredients=["bread", "cheese"])
-
 
 @pytest.fixture
 def session(tmp_path: Path) -> Session:
