@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..diagnostics import Diagnostic
-from .document import Document, IdAllocator, combine_ids, file_ids
+from .document import (Document, Fingerprint, IdAllocator, changed_on_disk, combine_ids,
+                       file_ids)
 from .editing import DraftCheck, UnitDraft, check_draft
 from ..index import UniversalIndex
 from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
@@ -31,6 +32,26 @@ class LoadReport:
     units_read: int = 0
     seconds: float = 0.0
     problems: list[str] = field(default_factory=list)  # 'path:line:col: message' lines
+
+
+@dataclass
+class WorkspaceChanges:
+    """What :meth:`Session.refresh` picked up (subgraph and kitchen names as displayed)."""
+
+    added: list[str] = field(default_factory=list)
+    changed: list[str] = field(default_factory=list)
+    removed: list[str] = field(default_factory=list)
+    kitchens: list[str] = field(default_factory=list)  # kitchens added, changed or removed
+    problems: list[str] = field(default_factory=list)
+
+    def __bool__(self) -> bool:
+        return bool(self.added or self.changed or self.removed or self.kitchens)
+
+    def describe(self) -> str:
+        parts = [f"{what}: {', '.join(names)}" for what, names in (
+            ("new", self.added), ("changed", self.changed), ("deleted", self.removed),
+            ("kitchens", self.kitchens)) if names]
+        return "; ".join(parts)
 
 
 @dataclass
@@ -77,6 +98,7 @@ class Session:
         self._context_generation = -1
         self._file_ids: dict[str, dict] = {}  # per subgraph file: label -> id
         self._hints: tuple[int, dict] | None = None
+        self._seen: dict[Path, Fingerprint | None] = {}  # files as read, for refresh()
         self.loaded = False
         self.generation = 0  # bumped whenever the index changes, for caches
 
@@ -89,11 +111,11 @@ class Session:
 
     def load(self) -> LoadReport:
         """Read everything; the heavy part, run in a worker thread."""
-        from ..tables import (TableError, known_objects, load_motion_rates, load_object_list,
-                              load_utensils)
+        from ..tables import TableError, load_motion_rates, load_utensils
 
         t0 = time.perf_counter()
         report = LoadReport()
+        seen = self._stat_files()  # before reading: a change made meanwhile is seen later
         index = UniversalIndex()
         base: list[str] = []
         for f in self.ws.universal_files():
@@ -131,22 +153,14 @@ class Session:
                 utensils = load_utensils(uf)
             except TableError as exc:
                 report.problems.append(str(exc))
-        kitchens = {self.display(p): p for p in self.ws.kitchen_files()
-                    if not self._refused(p, self.display(p), report)}
-        for name, p in kitchens.items():
-            try:
-                self._kitchens[name] = load_object_list(p)
-            except TableError as exc:
-                report.problems.append(str(exc))
-        objects = known_objects(utensils, (i for items in self._kitchens.values() for i in items))
         with self.lock:
             self.index = index
             self.results = results
             self.base_files = base
             self.rates = rates
             self.utensils = utensils
-            self.kitchen_paths = {k: v for k, v in kitchens.items() if k in self._kitchens}
-            self.known_objects = objects
+            self._seen = seen
+            self._read_kitchens(report)
             self._file_ids = {name: file_ids(r.subgraph) for name, r in results.items()}
             self.loaded = True
             self.generation += 1
@@ -161,6 +175,99 @@ class Session:
         if problem is not None:
             report.problems.append(f"{shown}:1:1: FOON100 {problem}")
         return problem is not None
+
+    def _read_kitchens(self, report: LoadReport) -> list[str]:
+        """(Re)read the kitchens and the names search and validation know; the changed ones."""
+        from ..tables import TableError, known_objects, load_object_list
+
+        kitchens = {self.display(p): p for p in self.ws.kitchen_files()
+                    if not self._refused(p, self.display(p), report)}
+        before = dict(self._kitchens)
+        self._kitchens = {}
+        for name, p in kitchens.items():
+            try:
+                self._kitchens[name] = load_object_list(p)
+            except TableError as exc:
+                report.problems.append(str(exc))
+        self.kitchen_paths = {k: v for k, v in kitchens.items() if k in self._kitchens}
+        self.known_objects = known_objects(
+            self.utensils, (i for items in self._kitchens.values() for i in items))
+        self._kitchen_cache = {}
+        return sorted(k for k in before.keys() | self._kitchens.keys()
+                      if before.get(k) != self._kitchens.get(k))
+
+    def _stat_files(self) -> dict[Path, Fingerprint | None]:
+        """How the subgraph and kitchen files look now (stat only: cheap enough to poll)."""
+        out: dict[Path, Fingerprint | None] = {}
+        for f in (*self.subgraph_paths(), *self.ws.kitchen_files()):
+            try:
+                st = f.stat()
+            except OSError:
+                continue
+            out[f.resolve()] = Fingerprint(st.st_mtime_ns, st.st_size, "")
+        return out
+
+    # --- a live workspace -------------------------------------------------------
+    def in_universal(self, display: str) -> bool:
+        """Whether the file is in the universal FOON as it is on disk (unchanged since read)."""
+        with self.lock:
+            if display not in self.results:
+                return False
+            path = self.ws.path(display).resolve()
+            return not changed_on_disk(path, self._seen.get(path))
+
+    def refresh(self) -> WorkspaceChanges:
+        """Pick up subgraph and kitchen files added, changed or deleted on disk since they
+        were read: the universal FOON and the kitchens then hold what the files hold.
+
+        A stat of every file, and a read of the changed ones only: call it when the watcher
+        (:mod:`foon_tui.annotate.watch`) reports a change, or as a cheap poll.
+        """
+        changes = WorkspaceChanges()
+        report = LoadReport()
+        with self.lock:
+            seen = dict(self._seen)
+            known = {self.ws.path(d).resolve(): d for d in self.results}
+        listing = {f.resolve(): self.display(f) for f in self.subgraph_paths()}
+        for path, shown in known.items():
+            if path not in listing:
+                changes.removed.append(shown)
+        fresh: dict[str, tuple[ParseResult, Fingerprint | None]] = {}
+        for path, shown in listing.items():
+            if path in known and not changed_on_disk(path, seen.get(path)):
+                continue
+            if self._refused(path, shown, report):
+                continue
+            fp = self._stat_one(path)
+            fresh[shown] = (read_file(path, shown), fp)
+            (changes.changed if path in known else changes.added).append(shown)
+        with self.lock:
+            for shown in changes.removed:
+                self.index.remove_file(shown)
+                self.results.pop(shown, None)
+                self._file_ids.pop(shown, None)
+                self._seen.pop(self.ws.path(shown).resolve(), None)
+            for shown, (result, fp) in fresh.items():
+                self.merge(shown, result)
+                self._seen[self.ws.path(shown).resolve()] = fp
+            kitchens = self.ws.kitchen_files()
+            if any(changed_on_disk(k.resolve(), seen.get(k.resolve())) for k in kitchens) \
+                    or set(self.kitchen_paths.values()) != set(kitchens):
+                changes.kitchens = self._read_kitchens(report)
+                for k in kitchens:
+                    self._seen[k.resolve()] = self._stat_one(k)
+            if changes.removed or changes.kitchens:
+                self.generation += 1
+        changes.problems = report.problems
+        return changes
+
+    @staticmethod
+    def _stat_one(path: Path) -> Fingerprint | None:
+        try:
+            st = path.stat()
+        except OSError:
+            return None
+        return Fingerprint(st.st_mtime_ns, st.st_size, "")
 
     @property
     def context(self):
@@ -271,6 +378,9 @@ class Session:
                     duplicates.append(Duplicate(i, others[0]))
             self.results[display] = result
             self._file_ids[display] = file_ids(result.subgraph)
+            doc = self.documents.get(display)
+            if doc is not None and doc.result is result:  # saved or reloaded: as on disk
+                self._seen[doc.path.resolve()] = doc.fingerprint
             self.generation += 1
         after = {u.key for u in result.subgraph.units}
         return SaveReport(display, len(result.subgraph.units), added,
