@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
+from pathlib import Path
 from merge3 import Merge3
 
 from ..errors import os_reason
@@ -116,3 +117,22 @@ def adopt_merge(doc: Document, merged: MergeResult) -> None:
     # Undo history survives: undoing the merge gives back the annotator's own version.
     doc.undo_stack, doc.subgraph = undo, mine
     doc.restore(merged.text)
+
+
+def keep_both(doc: Document, stamp: str, root: Path) -> Path:
+    """Write the annotator's version to the workspace's ``.foon/conflicts/`` ("keep both").
+
+    The folder is made a 0700 folder of ours that does not lead out of the workspace (a
+    clone may have planted a symlink there), and the copy is a fresh file renamed into
+    place, so nothing is written through a link.
+    """
+    from . import private
+    from .document import conflict_copy_path
+    from .workspace import STATE_DIR
+
+    folder = root / STATE_DIR / "conflicts"
+    private.private_dir(folder.parent, root)
+    private.private_dir(folder, root)
+    copy = conflict_copy_path(doc.path, stamp, folder)
+    private.replace(copy, doc.text().encode("utf-8"))
+    return copy

@@ -4,8 +4,8 @@ The open file and unit, the panes' widths and the video chosen for each subgraph
 It is a convenience and the file is untrusted like the rest of the workspace: a missing
 one is the empty state, and a corrupt one (not JSON, wrong shapes, paths that leave the
 workspace) is ignored — entry by entry where that is possible — with a one-line message,
-never an error. Saves are atomic (temp file, fsync, rename), so a crash mid-save leaves
-the old state.
+never an error. Saves are atomic (a fresh private file, fsync, rename: :mod:`.private`),
+so a crash mid-save leaves the old state.
 """
 
 from __future__ import annotations
@@ -14,10 +14,10 @@ import json
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
-from ..atomic import write_atomic
 from ..errors import os_reason
+from . import private
 from .workspace import Workspace
 
 STATE_VERSION = 1
@@ -103,20 +103,25 @@ class StateStore:
     def path(self) -> Path:
         return self.ws.state_file
 
+    def _shown(self) -> str:
+        """The state file as messages name it (relative to the workspace, links unresolved)."""
+        try:
+            return self.path.relative_to(self.ws.root).as_posix()
+        except ValueError:
+            return str(self.path)
+
     def load(self) -> WorkspaceState:
         """Read the state file; a bad one leaves (part of) the empty state and a message."""
         self.state, self.message = WorkspaceState(), None
-        shown = self.ws.rel(self.path)
+        shown = self._shown()
         try:
-            if self.path.is_symlink() or (self.path.exists() and not self.path.is_file()):
-                raise ValueError("not a plain file")
-            if not self.path.exists():
-                return self.state
-            if self.path.stat().st_size > MAX_STATE_BYTES:
-                raise ValueError(f"larger than {MAX_STATE_BYTES} bytes")
-            raw = json.loads(self.path.read_text(encoding="utf-8"))
+            # Never through a symlink, never a FIFO or device, never a huge file.
+            raw = json.loads(private.read(self.path, MAX_STATE_BYTES).decode("utf-8"))
+        except FileNotFoundError:
+            return self.state
         except OSError as exc:
-            self.message = f"{shown}: ignored the saved state: {os_reason(exc)}"
+            reason = str(exc) if isinstance(exc, private.PrivateError) else os_reason(exc)
+            self.message = f"{shown}: ignored the saved state: {reason}"
             return self.state
         except (ValueError, UnicodeDecodeError) as exc:
             reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
@@ -133,16 +138,16 @@ class StateStore:
     def save(self) -> str | None:
         """Write the state atomically; returns a message when it could not be written."""
         path = self.path
+        root = self.ws.root if path.parent.is_relative_to(self.ws.root) else None
         try:
-            if path.is_symlink():
-                return f"{self.ws.rel(path)}: not saving the state through a symbolic link"
-            path.parent.mkdir(parents=True, exist_ok=True)
+            private.private_dir(path.parent, root)  # a 0700 folder of ours, in the workspace
             data = json.dumps(self.state.model_dump(), indent=1, sort_keys=True) + "\n"
-            write_atomic(path, data.encode("utf-8"))
+            # A fresh private file renamed over the name: a symlink there is replaced,
+            # never written through.
+            private.replace(path, data.encode("utf-8"))
         except OSError as exc:
-            return f"{self.ws.rel(path)}: could not save the state: {os_reason(exc)}"
-        except ValidationError as exc:  # pragma: no cover - the model is ours
-            return str(exc)
+            reason = str(exc) if isinstance(exc, private.PrivateError) else os_reason(exc)
+            return f"{self._shown()}: could not save the state: {reason}"
         return None
 
     # --- what the app remembers ------------------------------------------------

@@ -377,7 +377,15 @@ class Workspace:
 
     @property
     def state_file(self) -> Path:
-        return self.journal_dir.parent / "state.json"
+        """The app's state (state.py): in ``.foon/``, or per workspace in the user's state
+        folder when ``.foon/`` cannot be written or leads out of the workspace."""
+        from .private import inside
+
+        d = self.root / STATE_DIR
+        if _writable(d) and inside(d, self.root):
+            return d / "state.json"
+        digest = hashlib.sha1(str(self.root.resolve()).encode()).hexdigest()[:12]
+        return _user_dir("XDG_STATE_HOME", ".local/state") / "state" / f"{digest}.json"
 
     @property
     def conflicts_dir(self) -> Path:

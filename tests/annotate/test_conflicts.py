@@ -9,9 +9,11 @@ import pytest
 from foon_tui.annotate.conflicts import (
     adopt_merge,
     diff_text,
+    keep_both,
     merge_texts,
     three_way,
 )
+from foon_tui.annotate.private import PrivateError
 from foon_tui.annotate.document import ConflictError, Document, conflict_copy_path
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import init_workspace, open_workspace
@@ -130,3 +132,20 @@ def test_an_unreadable_disk_version_is_a_conflict(doc: Document) -> None:
     doc.path.unlink()
     with pytest.raises(ConflictError, match="cannot read the disk version"):
         three_way(doc)
+
+
+def test_keep_both_writes_a_private_copy_inside_the_workspace(doc: Document,
+                                                              tmp_path: Path) -> None:
+    edit_motion(doc, 0, "ladle")
+    copy = keep_both(doc, "20261216-011226", tmp_path)
+    assert copy == tmp_path / ".foon" / "conflicts" / "0001-soup.mine-20261216-011226.txt"
+    assert copy.read_text() == subgraph("ladle", "stir", "heat")
+    assert doc.path.read_text() == subgraph("pour", "stir", "heat")  # theirs untouched
+    # A conflicts folder planted as a symlink out of the workspace is refused.
+    elsewhere = tmp_path.parent / f"{tmp_path.name}-elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / ".foon" / "conflicts").rename(tmp_path / "old-conflicts")
+    (tmp_path / ".foon" / "conflicts").symlink_to(elsewhere)
+    with pytest.raises(PrivateError, match="outside the workspace"):
+        keep_both(doc, "2", tmp_path)
+    assert list(elsewhere.iterdir()) == []

@@ -114,9 +114,29 @@ def test_state_is_not_read_or_written_through_a_symlink(ws: Workspace, tmp_path:
     path.parent.mkdir(exist_ok=True)
     path.symlink_to(target)
     store = StateStore(ws)
-    assert store.load().panes == {} and "not a plain file" in (store.message or "")
-    assert "symbolic link" in (store.set_pane_width("side", 20) or "")
-    assert json.loads(target.read_text()) == {"panes": {"side": 50}}
+    assert store.load().panes == {}
+    assert (store.message or "").startswith(".foon/state.json: ignored the saved state")
+    assert store.set_pane_width("side", 20) is None
+    assert json.loads(target.read_text()) == {"panes": {"side": 50}}  # not written through
+    assert not path.is_symlink() and json.loads(path.read_text())["panes"] == {"side": 20}
+
+
+def test_a_state_folder_that_leads_out_of_the_workspace_is_not_used(
+        ws: Workspace, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    elsewhere = tmp_path.parent / f"{tmp_path.name}-elsewhere"
+    elsewhere.mkdir()
+    user = tmp_path.parent / f"{tmp_path.name}-user-state"
+    monkeypatch.setenv("XDG_STATE_HOME", str(user))
+    if (ws.root / ".foon").exists():
+        (ws.root / ".foon").rename(ws.root / ".foon-old")
+    (ws.root / ".foon").symlink_to(elsewhere)  # planted in a cloned workspace
+    store = StateStore(ws)
+    assert store.set_pane_width("side", 20) is None
+    assert list(elsewhere.iterdir()) == []
+    assert store.path.is_relative_to(user)  # kept per workspace in the user's state folder
+    again = StateStore(open_workspace(ws.root))
+    again.load()
+    assert again.pane_width("side") == 20
 
 
 def test_pane_widths_are_checked(ws: Workspace) -> None:
