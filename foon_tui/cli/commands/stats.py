@@ -1,0 +1,256 @@
+"""``foon stats``: counts, frequencies with bar charts, time coverage, centrality."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+EPILOG = """\
+examples:
+  foon stats subgraphs/                         text with bar charts
+  foon stats universal/FOON.txt --top 20 --no-centrality
+  foon stats subgraphs/ --gap 5 --format json > stats.json
+  foon stats subgraphs/ --format csv            one row per figure: section,item,metric,value
+
+Time coverage is per file and per video (the '# Source:' header): the seconds the known
+spans cover, gaps longer than --gap seconds and spans that overlap an earlier one.
+Centrality is on the object projection (an object -> every output of every unit it is
+an input of), computed with networkx. Dead ends are inputs no unit makes and no kitchen
+holds (--kitchen may be repeated; default: kitchen.json beside the files, then the
+bundled one). --motions defaults as for 'foon search'.
+
+exit codes: 0 done, 2 bad input.
+"""
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from ..dispatch import add_command
+
+    p = add_command(sub, "stats", help="statistics, frequencies, time coverage and centrality",
+                    description="Count, chart and measure a set of FOON files: units, objects, "
+                    "motions and states; time coverage of each video; object centrality; "
+                    "motions without a success rate; dead ends.", epilog=EPILOG)
+    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
+    p.add_argument("--format", choices=("text", "json", "csv"), default="text",
+                   help="text (bar charts), json or csv (default: text)")
+    p.add_argument("--top", type=_positive_int, default=10, metavar="N",
+                   help="entries per frequency and centrality list (default: 10)")
+    p.add_argument("--gap", type=_seconds, default=10.0, metavar="SECONDS",
+                   help="report gaps in a video's coverage longer than this (default: 10)")
+    p.add_argument("--kitchen", action="append", metavar="K.json",
+                   help="kitchen object list for dead ends (repeat for several)")
+    p.add_argument("--motions", metavar="M.txt", help="motion success rates, label<TAB>rate")
+    p.add_argument("--no-centrality", action="store_true",
+                   help="skip centrality (the slowest part on a large FOON)")
+    p.set_defaults(func=run)
+
+
+def _positive_int(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number from 1, got {text!r}")
+    return int(text)
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not 0 <= value < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected seconds (0 or more), got {text!r}")
+    return value
+
+
+def run(args: argparse.Namespace) -> int:
+    from ...files import load
+    from ...search.inputs import MissingTable, resolve_tables
+    from ...stats import compute
+    from ...tables import TableError, load_motion_rates, load_object_list
+
+    index, results, missing = load(args.paths)
+    if missing:
+        print("\n".join(f"{m}:1:1: no such file or folder" for m in missing), file=sys.stderr)
+        return 2
+    if not results:
+        print(f"{', '.join(args.paths)}: no FOON files found (expected .txt or .foon)",
+              file=sys.stderr)
+        return 2
+    try:
+        paths = resolve_tables(args.paths, args.kitchen[0] if args.kitchen else None, None,
+                               args.motions)
+        kitchens = [item for k in (args.kitchen or [paths.kitchen])
+                    for item in load_object_list(k)]
+        rates = load_motion_rates(paths.motions).rates
+    except (MissingTable, TableError) as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    data = compute(index, results, rates=rates, kitchens=kitchens, gap=args.gap, top=args.top,
+                   with_centrality=not args.no_centrality)
+    data["tables"] = {"kitchens": [str(k) for k in (args.kitchen or [paths.kitchen])],
+                      "motions": str(paths.motions)}
+    if args.format == "json":
+        import json
+
+        sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False) + "\n")
+    elif args.format == "csv":
+        sys.stdout.write(to_csv(data))
+    else:
+        print_text(data)
+    return 0
+
+
+def rows(data: dict):
+    """(section, item, metric, value) for every figure: the CSV form."""
+    for k, v in data["counts"].items():
+        yield "counts", "", k, v
+    for f in data["files"]:
+        for k, v in f.items():
+            if k != "file":
+                yield "file", f["file"], k, v
+    for kind, entries in data["frequencies"].items():
+        for e in entries:
+            yield f"frequency:{kind}", e["label"], "count", e["count"]
+    for scope, key in (("files", "file"), ("videos", "video")):
+        for c in data["coverage"][scope]:
+            for k in ("spans", "untimed_units", "annotated_seconds", "first", "last"):
+                yield f"coverage:{scope}", c[key], k, c[k]
+            for g in c["gaps"]:
+                yield f"coverage:{scope}", c[key], "gap", f"{g['from']}-{g['to']}"
+            for o in c["overlaps"]:
+                yield f"coverage:{scope}", c[key], "overlap", f"{o['span']} {o['overlaps']}"
+    for m in data["missing_motions"]:
+        yield "missing_motion", m["motion"], "units", m["units"]
+    yield "dead_ends", "", "count", data["dead_ends"]["count"]
+    for d in data["dead_ends"]["objects"]:
+        yield "dead_end", d["object"], "units", d["units"]
+    cent = data.get("centrality")
+    if cent:
+        for measure in ("degree", "eigenvector", "katz"):
+            for e in cent[measure] or []:
+                yield f"centrality:{measure}", e["object"], "value", e["value"]
+        yield "centrality", "", "katz_alpha", cent["katz_alpha"]
+
+
+def to_csv(data: dict) -> str:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["section", "item", "metric", "value"])
+    for row in rows(data):
+        w.writerow(["" if x is None else x for x in row])
+    return buf.getvalue()
+
+
+def _clock(seconds: float | None) -> str:
+    if seconds is None:
+        return "-"
+    m, s = divmod(int(round(seconds)), 60)
+    h, m = divmod(m, 60)
+    return f"{h}:{m:02}:{s:02}" if h else f"{m}:{s:02}"
+
+
+def _shortener(files: list[str]):
+    """File names relative to the folder they share, for narrow tables."""
+    import os
+
+    try:
+        common = os.path.commonpath([os.path.dirname(f) or "." for f in files]) if files else ""
+    except ValueError:  # absolute and relative paths mixed
+        common = ""
+
+    def short(path: str) -> str:
+        return os.path.relpath(path, common) if common else path
+
+    return short
+
+
+def print_text(data: dict) -> None:
+    from rich.bar import Bar
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    console = Console(highlight=False, width=None if sys.stdout.isatty() else 110)
+
+    def table(title: str, *columns: str) -> Table:
+        t = Table(title=Text(title, style="bold"), title_justify="left", box=None,
+                  pad_edge=False)
+        for n, c in enumerate(columns):
+            if n == 0:
+                t.add_column(c, max_width=56, overflow="fold")
+            else:
+                t.add_column(c, justify="right", no_wrap=True)
+        return t
+
+    def cell(x) -> Text:  # labels are user text: never markup
+        return Text("" if x is None else str(x))
+
+    short = _shortener([f["file"] for f in data["files"]])
+
+    c = data["counts"]
+    t = table("Counts", "what", "number")
+    for k, v in c.items():
+        t.add_row(cell(k.replace("_", " ")), cell(v))
+    console.print(t)
+    console.print()
+    t = table("Per file", "file", "units", "only here", "shared", "errors")
+    for f in data["files"]:
+        t.add_row(cell(short(f["file"])), cell(f["units"]), cell(f["only_here"]), cell(f["shared"]),
+                  cell(f["errors"]))
+    console.print(t)
+    for kind, entries in data["frequencies"].items():
+        console.print()
+        top = max((e["count"] for e in entries), default=1)
+        what = "units" if kind == "motions" else "occurrences"
+        t = table(f"Top {kind} ({what})", kind[:-1], "count", "")
+        t.columns[2].justify = "left"
+        for e in entries:
+            t.add_row(cell(e["label"]), cell(e["count"]), Bar(top, 0, e["count"], width=40))
+        console.print(t)
+    cov = data["coverage"]
+    for scope, key in (("files", "file"), ("videos", "video")):
+        console.print()
+        t = table(f"Time coverage per {key} (gaps over {cov['gap_seconds']:g} s)", key,
+                  "annotated", "span", "untimed", "gaps", "longest gap", "overlaps")
+        for v in cov[scope]:
+            longest = max(v["gaps"], key=lambda g: g["seconds"], default=None)
+            t.add_row(cell(short(v[key]) if key == "file" else v[key]),
+                      cell(f"{v['annotated_seconds']:g} s"),
+                      cell(f"{_clock(v['first'])}-{_clock(v['last'])}"),
+                      cell(v["untimed_units"]), cell(len(v["gaps"])),
+                      cell(f"{_clock(longest['from'])}-{_clock(longest['to'])}"
+                           if longest else "-"),
+                      cell(len(v["overlaps"])))
+        console.print(t)
+    cent = data.get("centrality")
+    if cent:
+        console.print()
+        console.print(Text(f"Centrality on the object projection ({cent['objects']} objects, "
+                           f"{cent['edges']} edges; Katz alpha {cent['katz_alpha']})",
+                           style="bold"))
+        for measure in ("degree", "eigenvector", "katz"):
+            entries = cent[measure]
+            if entries is None:
+                console.print(Text(f"  {measure}: did not converge"))
+                continue
+            top = max((e["value"] for e in entries), default=1.0) or 1.0
+            t = table(f"  {measure}", "object", "value", "")
+            t.columns[2].justify = "left"
+            for e in entries:
+                t.add_row(cell(e["object"]), cell(f"{e['value']:.4f}"),
+                          Bar(top, 0, e["value"], width=30))
+            console.print(t)
+    console.print()
+    missing = data["missing_motions"]
+    console.print(Text("Motions missing from the success-rate table: "
+                       + (", ".join(f"{m['motion']} ({m['units']})" for m in missing)
+                          if missing else "none"), style="bold"))
+    dead = data["dead_ends"]
+    console.print(Text(f"Dead ends (inputs no unit makes and no kitchen holds): "
+                       f"{dead['count']}", style="bold"))
+    for d in dead["objects"]:
+        console.print(Text(f"  {d['object']}  (needed by {d['units']} units)"))
+    console.print(Text(f"kitchens: {', '.join(data['tables']['kitchens'])}; motions: "
+                       f"{data['tables']['motions']}", style="dim"))
