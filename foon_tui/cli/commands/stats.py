@@ -146,7 +146,7 @@ def to_csv(data: dict) -> str:
 def _clock(seconds: float | None) -> str:
     if seconds is None:
         return "-"
-    m, s = divmod(int(round(seconds)), 60)
+    m, s = divmod(round(seconds), 60)
     h, m = divmod(m, 60)
     return f"{h}:{m:02}:{s:02}" if h else f"{m}:{s:02}"
 
