@@ -76,15 +76,15 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "the paper's Table 2) or each input object once (as the course's code)")
     p.add_argument("--format", choices=("text", "json", "foon", *TREE_EXPORTS), default="text",
                    help="text: numbered steps and figures; json: the result as JSON; "
-                   "foon: the tree as a FOON file; dot, graphml, pddl: the tree as for "
+                   "foon: the tree as a FOON file; dot, svg, graphml, pddl: the tree as for "
                    "'foon export --to' (default: text)")
     p.add_argument("-o", "--output", metavar="OUT",
-                   help="with --format dot/graphml: file to write; pddl: folder for "
+                   help="with --format dot/svg/graphml: file to write; pddl: folder for "
                    "domain.pddl and problem.pddl (default: stdout)")
     p.set_defaults(func=run)
 
 
-TREE_EXPORTS = ("dot", "graphml", "pddl")
+TREE_EXPORTS = ("dot", "svg", "graphml", "pddl")
 
 
 def add_goal_options(p: argparse.ArgumentParser, title: str) -> None:
