@@ -98,7 +98,8 @@ class Session:
         self._context_generation = -1
         self._file_ids: dict[str, dict] = {}  # per subgraph file: label -> id
         self._hints: tuple[int, dict] | None = None
-        self._seen: dict[Path, Fingerprint | None] = {}  # files as read, for refresh()
+        self._seen: dict[str, Fingerprint | None] = {}  # files as read, for refresh()
+        self._names: dict[Path, str] = {}  # subgraph path -> display name
         self.loaded = False
         self.generation = 0  # bumped whenever the index changes, for caches
 
@@ -196,16 +197,22 @@ class Session:
         return sorted(k for k in before.keys() | self._kitchens.keys()
                       if before.get(k) != self._kitchens.get(k))
 
-    def _stat_files(self) -> dict[Path, Fingerprint | None]:
-        """How the subgraph and kitchen files look now (stat only: cheap enough to poll)."""
-        out: dict[Path, Fingerprint | None] = {}
-        for f in (*self.subgraph_paths(), *self.ws.kitchen_files()):
-            try:
-                st = f.stat()
-            except OSError:
-                continue
-            out[f.resolve()] = Fingerprint(st.st_mtime_ns, st.st_size, "")
+    def _listing(self) -> dict[str, Path]:
+        """The subgraph files now, by display name (names worked out once per file)."""
+        out: dict[str, Path] = {}
+        names = self._names
+        for f in self.subgraph_paths():
+            shown = names.get(f)
+            if shown is None:
+                shown = names[f] = self.display(f)
+            out[shown] = f
         return out
+
+    def _stat_files(self) -> dict[str, Fingerprint | None]:
+        """How the subgraph and kitchen files look now (stat only: cheap enough to poll)."""
+        files = [*self._listing().items(),
+                 *((self.display(k), k) for k in self.ws.kitchen_files())]
+        return {shown: self._stat_one(f) for shown, f in files}
 
     # --- a live workspace -------------------------------------------------------
     def in_universal(self, display: str) -> bool:
@@ -213,8 +220,7 @@ class Session:
         with self.lock:
             if display not in self.results:
                 return False
-            path = self.ws.path(display).resolve()
-            return not changed_on_disk(path, self._seen.get(path))
+            return not changed_on_disk(self.ws.path(display), self._seen.get(display))
 
     def refresh(self) -> WorkspaceChanges:
         """Pick up subgraph and kitchen files added, changed or deleted on disk since they
@@ -227,35 +233,33 @@ class Session:
         report = LoadReport()
         with self.lock:
             seen = dict(self._seen)
-            known = {self.ws.path(d).resolve(): d for d in self.results}
-        listing = {f.resolve(): self.display(f) for f in self.subgraph_paths()}
-        for path, shown in known.items():
-            if path not in listing:
-                changes.removed.append(shown)
+            known = set(self.results)
+        listing = self._listing()
+        changes.removed = sorted(known - listing.keys())
         fresh: dict[str, tuple[ParseResult, Fingerprint | None]] = {}
-        for path, shown in listing.items():
-            if path in known and not changed_on_disk(path, seen.get(path)):
+        for shown, path in listing.items():
+            if shown in known and not changed_on_disk(path, seen.get(shown)):
                 continue
             if self._refused(path, shown, report):
                 continue
-            fp = self._stat_one(path)
+            fp = self._stat_one(path)  # before reading: a change made meanwhile is seen later
             fresh[shown] = (read_file(path, shown), fp)
-            (changes.changed if path in known else changes.added).append(shown)
+            (changes.changed if shown in known else changes.added).append(shown)
+        kitchens = {self.display(k): k for k in self.ws.kitchen_files()}
         with self.lock:
             for shown in changes.removed:
                 self.index.remove_file(shown)
                 self.results.pop(shown, None)
                 self._file_ids.pop(shown, None)
-                self._seen.pop(self.ws.path(shown).resolve(), None)
+                self._seen.pop(shown, None)
             for shown, (result, fp) in fresh.items():
                 self.merge(shown, result)
-                self._seen[self.ws.path(shown).resolve()] = fp
-            kitchens = self.ws.kitchen_files()
-            if any(changed_on_disk(k.resolve(), seen.get(k.resolve())) for k in kitchens) \
-                    or set(self.kitchen_paths.values()) != set(kitchens):
+                self._seen[shown] = fp
+            if kitchens.keys() != self.kitchen_paths.keys() or any(
+                    changed_on_disk(k, seen.get(shown)) for shown, k in kitchens.items()):
+                for shown, k in kitchens.items():
+                    self._seen[shown] = self._stat_one(k)
                 changes.kitchens = self._read_kitchens(report)
-                for k in kitchens:
-                    self._seen[k.resolve()] = self._stat_one(k)
             if changes.removed or changes.kitchens:
                 self.generation += 1
         changes.problems = report.problems
@@ -380,7 +384,7 @@ class Session:
             self._file_ids[display] = file_ids(result.subgraph)
             doc = self.documents.get(display)
             if doc is not None and doc.result is result:  # saved or reloaded: as on disk
-                self._seen[doc.path.resolve()] = doc.fingerprint
+                self._seen[display] = doc.fingerprint
             self.generation += 1
         after = {u.key for u in result.subgraph.units}
         return SaveReport(display, len(result.subgraph.units), added,
