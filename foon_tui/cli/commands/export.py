@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .search import add_goal_options, goal_from_args, goal_usage_error
+from .search import InputError, add_goal_options, goal_from_args, goal_usage_error, load_foons
 
 FORMATS = ("dot", "svg", "png", "pdf", "graphml", "json-graph", "pddl")  # = export.FORMATS
 
@@ -74,22 +74,15 @@ def run(args: argparse.Namespace) -> int:
     if problem:
         return _fail(problem)
     from ...errors import FoonError
-    from ...files import load
     from ...search.goals import GoalError
     from ...search.inputs import MissingTable, load_tables, resolve_tables
     from ...search.prepared import PreparedFoon
     from ...tables import TableError
 
-    index, results, missing = load(args.paths)
-    if missing:
-        return _fail("\n".join(f"{m}:1:1: no such file or folder" for m in missing))
-    if not results:
-        return _fail(f"{', '.join(args.paths)}: no FOON files found (expected .txt or .foon)")
-    for r in results:
-        errors = [d for d in r.diagnostics if d.is_error]
-        if errors:
-            print(f"warning: {errors[0]} (and {len(errors) - 1} more errors in this file); "
-                  "exporting what could be read; run 'foon validate' for all", file=sys.stderr)
+    try:
+        index, results = load_foons(args.paths, "exporting")
+    except InputError as exc:
+        return _fail(str(exc))
     units = index.units()
     try:
         tables = load_tables(resolve_tables(args.paths, args.kitchen, args.utensils,

@@ -169,24 +169,33 @@ class InputError(Exception):
     """Bad input: the message is printed as it is and the exit code is 2."""
 
 
-def load_inputs(args: argparse.Namespace):
-    """(PreparedFoon, Tables, parse results) for --foon/--kitchen/--utensils/--motions."""
+def load_foons(paths, doing: str, flag: str = ""):
+    """(index, parse results) of the FOON files under ``paths``; raises InputError when a
+    path is missing or holds no FOON file, and warns of files with errors (``doing`` says
+    what goes on with what could be read)."""
     from ...files import load
-    from ...search.inputs import MissingTable, load_tables, resolve_tables
-    from ...search.prepared import PreparedFoon
-    from ...tables import TableError
 
-    index, results, missing = load(args.foon)
+    index, results, missing = load(paths)
     if missing:
-        raise InputError("\n".join(f"{m}:1:1: no such file or folder (--foon)" for m in missing))
+        raise InputError("\n".join(f"{m}:1:1: no such file or folder{flag}" for m in missing))
     if not results:
-        raise InputError(f"{', '.join(args.foon)}: no FOON files found (expected .txt or .foon)")
+        raise InputError(f"{', '.join(map(str, paths))}: no FOON files found "
+                         "(expected .txt or .foon)")
     for r in results:
         errors = [d for d in r.diagnostics if d.is_error]
         if errors:
             print(f"warning: {errors[0]} (and {len(errors) - 1} more errors in this file); "
-                  "searching what could be read; run 'foon validate' for all",
-                  file=sys.stderr)
+                  f"{doing} what could be read; run 'foon validate' for all", file=sys.stderr)
+    return index, results
+
+
+def load_inputs(args: argparse.Namespace):
+    """(PreparedFoon, Tables, parse results) for --foon/--kitchen/--utensils/--motions."""
+    from ...search.inputs import MissingTable, load_tables, resolve_tables
+    from ...search.prepared import PreparedFoon
+    from ...tables import TableError
+
+    index, results = load_foons(args.foon, "searching", " (--foon)")
     try:
         tables = load_tables(resolve_tables(args.foon, args.kitchen, args.utensils,
                                             args.motions))

@@ -62,26 +62,19 @@ def _seconds(text: str) -> float:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ...files import load
     from ...search.inputs import MissingTable, resolve_tables
     from ...stats import compute
     from ...tables import TableError, load_motion_rates, load_object_list
+    from .search import InputError, load_foons
 
-    index, results, missing = load(args.paths)
-    if missing:
-        print("\n".join(f"{m}:1:1: no such file or folder" for m in missing), file=sys.stderr)
-        return 2
-    if not results:
-        print(f"{', '.join(args.paths)}: no FOON files found (expected .txt or .foon)",
-              file=sys.stderr)
-        return 2
     try:
+        index, results = load_foons(args.paths, "counting")
         paths = resolve_tables(args.paths, args.kitchen[0] if args.kitchen else None, None,
                                args.motions)
         kitchens = [item for k in (args.kitchen or [paths.kitchen])
                     for item in load_object_list(k)]
         rates = load_motion_rates(paths.motions).rates
-    except (MissingTable, TableError) as exc:
+    except (InputError, MissingTable, TableError) as exc:
         print(str(exc), file=sys.stderr)
         return 2
     data = compute(index, results, rates=rates, kitchens=kitchens, gap=args.gap, top=args.top,
