@@ -12,14 +12,15 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from .errors import os_reason
+from .errors import FoonError, os_reason
 from .model import KitchenItem, MotionRates, ObjectList
 
 
-class TableError(Exception):
+class TableError(FoonError):
+    """A side table that cannot be used; ``str()`` is ``path:line:col: message``."""
+
     def __init__(self, path: str, line: int, col: int, message: str) -> None:
-        super().__init__(f"{path}:{line}:{col}: {message}")
-        self.path, self.line, self.col, self.message = path, line, col, message
+        super().__init__(message, path, line, col)
 
 
 def _read_text(path: str | Path) -> str:

@@ -3,7 +3,7 @@
 A workspace is a folder holding subgraph files (the annotator's and others'),
 optionally a base universal FOON, kitchen, utensils and motion-rate tables,
 videos and timestamp logs. ``foon.toml`` names them; every key is optional and
-falls back to the defaults documented in :data:`CONFIG_TEMPLATE`. A folder is a
+falls back to the defaults of :mod:`foon_tui.annotate.config`. A folder is a
 workspace when it has a ``foon.toml`` or a ``subgraphs/`` folder.
 
 When ``foon tui`` is started outside a workspace it opens the demo workspace:
@@ -14,239 +14,18 @@ from __future__ import annotations
 
 import hashlib
 import os
-import re
 import shutil
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
-
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from ..bundled import data_dir, default_table  # data_dir is re-exported for tests and commands
-from ..video.marking import MAX_OFFSET_MS
+from .config import CONFIG_NAME, Config, config_template, load_config
 
-CONFIG_NAME = "foon.toml"
 STATE_DIR = ".foon"
-
-CONFIG_TEMPLATE = """\
-# foon.toml: a FOON annotation workspace.
-#
-# Every key is optional: the values below are the defaults used when a key (or
-# this whole file) is missing. Paths are relative to this file; a path may also
-# be absolute. A list of paths may name files and folders (folders are searched
-# for *.txt, *.foon and *.foon.json FOON files).
-
-[workspace]
-# Subgraph files: yours and other annotators'.
-subgraphs = ["subgraphs"]
-# Base universal FOON files (any dialect). The universal FOON the app shows is
-# these merged with every subgraph above. Empty: the subgraphs alone.
-universal = []
-# Kitchens (JSON object lists, as kitchen.json) offered by the search pane.
-# When none exists, the bundled data/default-kitchen.json is used.
-kitchens = ["kitchen.json", "kitchens"]
-# Utensils (one label per line) and motion success rates (label<TAB>rate).
-# When missing, the bundled data/default-utensils.txt and data/default-motions.txt are used.
-utensils = "utensils.txt"
-motions = "motion.txt"
-# Videos and timestamp logs (SRT, WebVTT or time<TAB>text) for the video pane.
-videos = ["videos"]
-logs = ["logs"]
-
-[editor]
-# Dialect of new subgraph files: "indexed" (O12, S3, M7 with times) or "unindexed".
-dialect = "indexed"
-# Folder where new subgraph files are created.
-new_files = "subgraphs"
-
-[journal]
-# Unsaved edits are journalled here and offered back after a crash or kill -9.
-dir = ".foon/journal"
-
-[video]
-# The video pane plays the video with mpv (in its own window) and marks motion
-# times at the playhead. A subgraph's video is the local file its '# Source:'
-# header names (relative to the subgraph file or to this folder, or by file
-# name in the [workspace] videos folders); else the one below; alt+shift+v
-# chooses one in the app.
-# Milliseconds subtracted from every start/end mark taken at the playhead
-# (the annotator's reaction time; -10000..10000).
-reaction_offset_ms = 0
-# The video for subgraphs whose '# Source:' names no local file. Empty: none.
-video = ""
-# The timestamp log to follow (SRT, WebVTT or time<TAB>text). Empty: the
-# .srt/.vtt/.tsv/.log named like the video, beside it or in the logs folders,
-# else the marks log below.
-timelog = ""
-# Append every mark to <video name>.marks.tsv beside the video.
-marks_log = true
-# Attach to an mpv you started with 'mpv --input-ipc-server=PATH' instead of
-# starting one. Empty: start mpv on a socket in a private (0700) folder.
-mpv_socket = ""
-# The mpv program, and extra options for it, e.g. ["--vo=null"] or "--mute=yes".
-mpv = "mpv"
-mpv_args = []
-
-[keys]
-# Remap any key binding by its id; several keys are separated by commas.
-# 'foon tui --keys' lists every id with its default key. For example:
-# save = "ctrl+s"
-# apply-unit = "ctrl+r,f9"
-"""
-
-
-class ConfigError(Exception):
-    """A problem with ``foon.toml``; ``str()`` is ``path:line:col: message``."""
-
-    def __init__(self, path: str, line: int, col: int, message: str) -> None:
-        super().__init__(f"{path}:{line}:{col}: {message}")
-        self.path, self.line, self.col, self.message = path, line, col, message
 
 
 class WorkspaceError(Exception):
     """The path given to ``foon tui`` or ``foon init`` cannot be used."""
-
-
-def _as_list(value: Any) -> Any:
-    return [value] if isinstance(value, str) else value
-
-
-class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class WorkspaceSection(_Section):
-    subgraphs: list[str] = Field(default_factory=lambda: ["subgraphs"])
-    universal: list[str] = Field(default_factory=list)
-    kitchens: list[str] = Field(default_factory=lambda: ["kitchen.json", "kitchens"])
-    utensils: str = "utensils.txt"
-    motions: str = "motion.txt"
-    videos: list[str] = Field(default_factory=lambda: ["videos"])
-    logs: list[str] = Field(default_factory=lambda: ["logs"])
-
-    _lists = field_validator("subgraphs", "universal", "kitchens", "videos", "logs",
-                             mode="before")(_as_list)
-
-
-class EditorSection(_Section):
-    dialect: Literal["indexed", "unindexed"] = "indexed"
-    new_files: str = "subgraphs"
-
-
-class JournalSection(_Section):
-    dir: str = ".foon/journal"
-
-
-class VideoSection(_Section):
-    """``[video]``: the video pane's settings (:mod:`foon_tui.video.controller` reads them)."""
-
-    reaction_offset_ms: int = Field(0, ge=-MAX_OFFSET_MS, le=MAX_OFFSET_MS)
-    video: str | None = None
-    timelog: str | None = None
-    marks_log: bool = True
-    mpv_socket: str | None = None
-    mpv: str = "mpv"
-    mpv_args: list[str] = Field(default_factory=list)
-
-    @field_validator("mpv_args", mode="before")
-    @classmethod
-    def _split_args(cls, value: Any) -> Any:
-        return value.split() if isinstance(value, str) else value
-
-    @field_validator("video", "timelog", "mpv_socket", mode="before")
-    @classmethod
-    def _empty_is_none(cls, value: Any) -> Any:
-        return None if isinstance(value, str) and not value.strip() else value
-
-    @field_validator("mpv", mode="before")
-    @classmethod
-    def _default_mpv(cls, value: Any) -> Any:
-        return "mpv" if isinstance(value, str) and not value.strip() else value
-
-
-class Config(_Section):
-    workspace: WorkspaceSection = WorkspaceSection()
-    editor: EditorSection = EditorSection()
-    journal: JournalSection = JournalSection()
-    video: VideoSection = VideoSection()
-    keys: dict[str, str] = Field(default_factory=dict)
-
-
-_TOML_POS = re.compile(r"\(at line (\d+), column (\d+)\)")
-
-
-def _line_of_key(text: str, loc: tuple) -> int:
-    """Best-effort line of ``[section] key`` in the TOML text, for error messages."""
-    section = str(loc[0]) if loc else ""
-    key = str(loc[1]) if len(loc) > 1 else None
-    current = ""
-    first_section_line = 1
-    for n, line in enumerate(text.splitlines(), start=1):
-        s = line.strip()
-        if s.startswith("[") and s.endswith("]"):
-            current = s.strip("[]").strip()
-            if current == section:
-                first_section_line = n
-            continue
-        if current == section and key and re.match(rf"[\"']?{re.escape(key)}[\"']?\s*=", s):
-            return n
-    return first_section_line
-
-
-def parse_config(text: str, path: str = CONFIG_NAME) -> Config:
-    try:
-        raw = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = _TOML_POS.search(str(exc))
-        line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
-        msg = _TOML_POS.sub("", str(exc)).strip().lower()
-        raise ConfigError(path, line, col, f"invalid TOML: {msg}") from None
-    try:
-        return Config.model_validate(raw)
-    except ValidationError as exc:
-        err = exc.errors()[0]
-        loc = tuple(err["loc"])
-        where = ".".join(str(p) for p in loc) or "top level"
-        if err["type"] == "extra_forbidden":
-            msg = f"unknown setting '{where}' (see the comments of 'foon init' for every setting)"
-        else:
-            msg = f"setting '{where}': {err['msg'].lower()}"
-        raise ConfigError(path, _line_of_key(text, loc), 1, msg) from None
-
-
-# Folders the app writes into: a workspace's foon.toml may not point them elsewhere.
-WRITTEN_FOLDERS = (("journal", "dir"), ("editor", "new_files"))
-
-
-def check_written_folders(config: Config, root: Path, text: str, path: str) -> None:
-    """Refuse ``[journal] dir`` and ``[editor] new_files`` that lead outside ``root``
-    (by ``..`` or an absolute path; a symlink in the way is caught where the folder is used)."""
-    top = os.path.normpath(os.path.abspath(root))
-    for section, key in WRITTEN_FOLDERS:
-        value = getattr(getattr(config, section), key)
-        folder = os.path.normpath(os.path.join(top, os.path.expanduser(value)))
-        if os.path.commonpath([top, folder]) == top:
-            continue
-        line = _line_of_key(text, (section, key))
-        row = text.splitlines()[line - 1] if text.splitlines() else ""
-        col = row.index("=") + 1 if "=" in row else 0
-        col += len(row[col:]) - len(row[col:].lstrip()) + 1
-        raise ConfigError(path, line, col, f"setting '{section}.{key}': {value!r} is outside "
-                          "the workspace; the app writes only inside it (use a folder in it)")
-
-
-def load_config(root: Path) -> Config:
-    path = root / CONFIG_NAME
-    if not path.is_file():
-        return Config()
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(str(path), 1, 1, f"cannot read: {exc}") from None
-    config = parse_config(text, str(path))
-    check_written_folders(config, root, text, str(path))
-    return config
 
 
 def input_problem(path: Path) -> str | None:
@@ -485,7 +264,7 @@ def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = Fals
     from ..atomic import write_atomic
 
     # The demo's own foon.toml names its base universal FOON; a plain workspace starts blank.
-    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else CONFIG_TEMPLATE.encode()
+    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else config_template().encode()
     write_atomic(config, template)
     created.append(config)
     ignore = root / ".gitignore"

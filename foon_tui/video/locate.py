@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Literal
 from urllib.parse import unquote, urlparse
 
-from ..annotate.workspace import VideoSection
+from ..annotate.config import VideoSection
 from .timelog import marks_path_for
 
 # The [video] section of foon.toml, validated where the rest of the file is.

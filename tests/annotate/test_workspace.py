@@ -12,22 +12,19 @@ from tests.helpers.app import demo_copy
 from foon_tui.bundled import default_table
 from foon_tui.cli.dispatch import main
 from foon_tui.tui.keymap import GROUPS, check_keymap
+from foon_tui.annotate.config import Config, ConfigError, config_template, parse_config
 from foon_tui.annotate.workspace import (
-    CONFIG_TEMPLATE,
-    Config,
-    ConfigError,
     WorkspaceError,
     data_dir,
     demo_workspace,
     discover,
     is_workspace,
     open_workspace,
-    parse_config,
 )
 
 
 def test_template_documents_every_setting_with_its_default():
-    raw = tomllib.loads(CONFIG_TEMPLATE)
+    raw = tomllib.loads(config_template())
     assert Config.model_validate(raw) == Config()
     defaults = Config().model_dump()
     for section, values in defaults.items():
@@ -109,7 +106,7 @@ def test_foon_init_creates_a_documented_workspace(tmp_path, capsys):
     assert main(["init", str(target)]) == 0
     out = capsys.readouterr().out
     assert "created" in out and f"foon tui {target}" in out
-    assert (target / "foon.toml").read_text() == CONFIG_TEMPLATE
+    assert (target / "foon.toml").read_text() == config_template()
     for folder in ("subgraphs", "videos", "logs", "kitchens"):
         assert (target / folder).is_dir()
     assert is_workspace(target)

@@ -21,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         sub,
         "schema",
         help="write or check the JSON Schemas",
-        description="The JSON Schemas in schemas/ are generated from the pydantic models.",
+        description="The JSON Schemas in schemas/ (FOON files, object lists, foon.toml) are\n"
+        "generated from the pydantic models.",
         epilog=EPILOG,
     )
     p.add_argument("name", nargs="?", help="print one schema (subgraph, object-list, ...)")
@@ -32,30 +33,43 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+def catalogue():
+    """Every schema ``foon schema`` writes: the core's and the workspace's ``foon.toml``."""
+    from ... import schema
+
+    def config():
+        from ...annotate.config import Config
+
+        return Config
+
+    return {**schema.SCHEMAS, "foon-toml": (config, "foon.toml: the settings of a FOON workspace")}
+
+
 def run(args: argparse.Namespace) -> int:
     from ... import schema
 
+    schemas = catalogue()
     directory = args.dir or schema.SCHEMA_DIR
     if args.write:
-        for path in schema.write_all(directory):
+        for path in schema.write_all(directory, schemas):
             print(f"wrote {path}")
         return 0
     if args.check:
-        stale = schema.drifted(directory)
+        stale = schema.drifted(directory, schemas)
         for path in stale:
             print(f"{path}: out of date with the models", file=sys.stderr)
         if stale:
             print("run 'foon schema --write' to regenerate", file=sys.stderr)
             return 1
-        print(f"all {len(schema.SCHEMAS)} schemas are up to date")
+        print(f"all {len(schemas)} schemas are up to date")
         return 0
     if args.name:
-        if args.name not in schema.SCHEMAS:
-            names = ", ".join(schema.SCHEMAS)
+        if args.name not in schemas:
+            names = ", ".join(schemas)
             print(f"unknown schema '{args.name}' (choose one of: {names})", file=sys.stderr)
             return 2
-        sys.stdout.write(schema.render(args.name))
+        sys.stdout.write(schema.render(args.name, schemas))
         return 0
-    for name in schema.SCHEMAS:
+    for name in schemas:
         print(f"{name}\t{schema.filename(name)}")
     return 0

@@ -49,7 +49,8 @@ def run(args: argparse.Namespace) -> int:
             for s in specs:
                 print(f"  {s.id:<{id_w}}  {s.keys:<{key_w}}  {s.help}")
         return 0
-    from ...annotate.workspace import ConfigError, WorkspaceError, discover
+    from ...annotate.config import ConfigError
+    from ...annotate.workspace import WorkspaceError, discover
 
     try:
         ws = discover(args.workspace)
