@@ -113,7 +113,7 @@ def _configured(settings: VideoSettings | None, root: Path) -> Path | None:
     if settings is None or not settings.video:
         return None
     configured = expand(settings.video, root)
-    return configured.resolve() if configured.is_file() else None
+    return configured.resolve() if configured.is_file() and is_video(configured) else None
 
 
 def resolve_video(
@@ -129,7 +129,7 @@ def resolve_video(
     video, tried = _source_video(sources, subgraph_path, root, video_dirs)
     if video is not None:
         return VideoChoice(video, "source", "from its # Source: header")
-    if chosen is not None and chosen.is_file():
+    if chosen is not None and chosen.is_file() and is_video(chosen):
         return VideoChoice(chosen.resolve(), "chosen", "chosen for this file")
     configured = _configured(settings, root)
     if configured is not None:
