@@ -55,6 +55,7 @@ from .locate import (  # re-exported: the video pane imports them from here
     source_candidates,
 )
 from .marking import MarkRefused
+from .shuttle import Key, ShuttleState, press
 
 log = logging.getLogger(__name__)
 
@@ -142,6 +143,7 @@ class VideoController:
         self._last_pos: float | None = None  # unthrottled, to restore after a restart
         self._removers: list[Callable[[], None]] = []
         self._choice: VideoChoice | None = None  # the open file's, for refusals
+        self._shuttle = ShuttleState()
 
     # ------------------------------------------------------------------ state
 
@@ -479,6 +481,26 @@ class VideoController:
 
     async def toggle_pause(self) -> None:
         await self._run("pause", lambda c: c.toggle_pause())
+
+    async def shuttle(self, key: Key) -> ShuttleState:
+        """J/K/L: play back or forward, faster on each press; k pauses (see shuttle.py)."""
+        # Paused some other way (space, the end of the clip): the shuttle starts over.
+        current = ShuttleState() if self._state.paused else self._shuttle
+        new = press(current, key)
+
+        async def apply(c: MpvClient) -> None:
+            if new.paused:
+                await c.set_pause(True)
+                await c.set_property("play-dir", "forward")
+                return
+            await c.set_property("play-dir", "forward" if new.direction > 0
+                                 else "backward")
+            await c.set_speed(new.speed)
+            await c.set_pause(False)
+
+        await self._run("play" if not new.paused else "pause", apply)
+        self._shuttle = new
+        return new
 
     async def seek(self, seconds: float) -> None:
         await self._run("seek", lambda c: c.seek_relative(seconds))
