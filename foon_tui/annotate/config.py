@@ -129,9 +129,10 @@ class JournalSection(_Section):
 
 class VideoSection(_Section):
     """The video pane plays the video with mpv (in its own window) and marks motion times
-    at the playhead. A subgraph's video is the local file its '# Source:' header names
-    (relative to the subgraph file or to this folder, or by file name in the [workspace]
-    videos folders); else the one below; alt+shift+v chooses one in the app."""
+    at the playhead. A subgraph file has at most one video: the local file its '# Source:'
+    header names (relative to the subgraph file or to this folder, or by file name in the
+    [workspace] videos folders); else the one chosen for that file in the app
+    (alt+shift+v, remembered in .foon/state.json); else the one below."""
 
     reaction_offset_ms: int = Field(
         0, ge=-MAX_OFFSET_MS, le=MAX_OFFSET_MS,
