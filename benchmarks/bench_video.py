@@ -32,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from foon_tui.tui.keymap import bindings
 from foon_tui.times import Reading, TimeFormat
-from foon_tui.video.controller import VideoSettings
+from foon_tui.annotate.config import VideoSection
 from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO
 from foon_tui.tui.widgets.video.pane import VideoPane
@@ -131,7 +131,7 @@ class PlayerHost(VideoActions, App):
 
     def compose(self) -> ComposeResult:
         yield Input(id="start")
-        yield VideoPane(VideoSettings(marks_log=False), root=self.clip.parent,
+        yield VideoPane(VideoSection(marks_log=False), root=self.clip.parent,
                         target=Target(self), headless=True)
 
     def on_mount(self) -> None:

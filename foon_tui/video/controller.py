@@ -30,6 +30,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
+from ..annotate.config import VideoSection
 from .mpv.ipc import MpvClient, MpvError
 from .mpv.process import (
     INSTALL_HINT,
@@ -46,7 +47,6 @@ from .locate import (  # re-exported: the video pane imports them from here
     LOG_SUFFIXES_IN_LOG_DIRS,
     VIDEO_SUFFIXES,
     VideoChoice,
-    VideoSettings,
     expand,
     find_timelog,
     find_video,
@@ -112,7 +112,7 @@ class VideoController:
 
     def __init__(
         self,
-        settings: VideoSettings | None = None,
+        settings: VideoSection | None = None,
         *,
         root: Path | None = None,
         headless: bool = False,
@@ -121,7 +121,7 @@ class VideoController:
         backoff_max: float = 1.0,
         restart_delay: float = 0.3,
     ) -> None:
-        self.settings = settings or VideoSettings()
+        self.settings = settings or VideoSection()
         self.root = root or Path.cwd()
         self.headless = headless
         self.on_change = on_change

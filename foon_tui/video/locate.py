@@ -24,9 +24,6 @@ from urllib.parse import unquote, urlparse
 from ..annotate.config import VideoSection
 from .timelog import marks_path_for
 
-# The [video] section of foon.toml, validated where the rest of the file is.
-VideoSettings = VideoSection
-
 VIDEO_SUFFIXES = frozenset(
     {".mp4", ".mkv", ".webm", ".mov", ".avi", ".m4v", ".mpg", ".mpeg", ".ogv", ".flv", ".wmv"}
 )
@@ -109,7 +106,7 @@ def _source_video(sources: Iterable[str], subgraph_path: Path | None, root: Path
     return None, tried
 
 
-def _configured(settings: VideoSettings | None, root: Path) -> Path | None:
+def _configured(settings: VideoSection | None, root: Path) -> Path | None:
     if settings is None or not settings.video:
         return None
     configured = expand(settings.video, root)
@@ -122,7 +119,7 @@ def resolve_video(
     subgraph_path: Path | None = None,
     root: Path,
     video_dirs: Sequence[Path] = (),
-    settings: VideoSettings | None = None,
+    settings: VideoSection | None = None,
     chosen: Path | None = None,
 ) -> VideoChoice:
     """The one video of a subgraph file: its ``# Source:``, the chosen one, or foon.toml's."""
@@ -153,7 +150,7 @@ def find_video(
     subgraph_path: Path | None = None,
     root: Path,
     video_dirs: Sequence[Path] = (),
-    settings: VideoSettings | None = None,
+    settings: VideoSection | None = None,
 ) -> Path | None:
     """The local video for a subgraph: its ``# Source:`` header, else foon.toml's."""
     return resolve_video(sources=sources, subgraph_path=subgraph_path, root=root,
@@ -165,7 +162,7 @@ def find_timelog(
     *,
     root: Path,
     log_dirs: Sequence[Path] = (),
-    settings: VideoSettings | None = None,
+    settings: VideoSection | None = None,
 ) -> Path | None:
     """The timestamp log to show: foon.toml's, one named like the video, or its marks log."""
     if settings is not None and settings.timelog:

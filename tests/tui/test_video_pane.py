@@ -26,7 +26,8 @@ from foon_tui.tui.keymap import bindings
 from foon_tui.video.marking import MarkRefused
 from foon_tui.video.mpv.process import MpvProcess, make_private_dir
 from foon_tui.times import Reading, TimeFormat
-from foon_tui.video.controller import VideoSettings, find_timelog, find_video, source_candidates
+from foon_tui.annotate.config import VideoSection
+from foon_tui.video.controller import find_timelog, find_video, source_candidates
 from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO
 from foon_tui.tui.widgets.video.pane import VideoPane
@@ -66,7 +67,7 @@ class FieldsTarget:
 class Host(VideoActions, App):
     BINDINGS = bindings(VIDEO)
 
-    def __init__(self, settings: VideoSettings, root: Path, *, video: Path | None = None,
+    def __init__(self, settings: VideoSection, root: Path, *, video: Path | None = None,
                  fmt: TimeFormat = TimeFormat.MSS, sources: tuple[str, ...] = (),
                  early: bool = False) -> None:
         super().__init__()
@@ -167,7 +168,7 @@ def notes(app: App) -> list[str]:
 
 @pytest.mark.mpv
 async def test_clock_transport_and_speed(workspace: Path) -> None:
-    app = Host(VideoSettings(), workspace, sources=("videos/clip.mp4",))
+    app = Host(VideoSection(), workspace, sources=("videos/clip.mp4",))
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -203,7 +204,7 @@ async def test_clock_transport_and_speed(workspace: Path) -> None:
 @pytest.mark.mpv
 async def test_a_video_found_before_the_pane_is_mounted_is_loaded(workspace: Path) -> None:
     (workspace / "videos" / "clip.srt").write_text("1\n00:00:01,000 --> 00:00:02,000\nhi\n")
-    app = Host(VideoSettings(), workspace, sources=("videos/clip.mp4",), early=True)
+    app = Host(VideoSection(), workspace, sources=("videos/clip.mp4",), early=True)
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -214,7 +215,7 @@ async def test_a_video_found_before_the_pane_is_mounted_is_loaded(workspace: Pat
 
 @pytest.mark.mpv
 async def test_marks_work_inside_an_input_in_the_files_syntax(workspace: Path) -> None:
-    app = Host(VideoSettings(reaction_offset_ms=250), workspace,
+    app = Host(VideoSection(reaction_offset_ms=250), workspace,
                video=workspace / "videos" / "clip.mp4", fmt=TimeFormat.MSSXX)
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
@@ -250,7 +251,7 @@ async def test_marks_work_inside_an_input_in_the_files_syntax(workspace: Path) -
 
 @pytest.mark.mpv
 async def test_read_only_target_refuses_marks(workspace: Path) -> None:
-    app = Host(VideoSettings(marks_log=False), workspace,
+    app = Host(VideoSection(marks_log=False), workspace,
                video=workspace / "videos" / "clip.mp4")
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
@@ -264,7 +265,7 @@ async def test_read_only_target_refuses_marks(workspace: Path) -> None:
 
 @pytest.mark.mpv
 async def test_go_to_the_units_start_and_play_its_span(workspace: Path) -> None:
-    app = Host(VideoSettings(), workspace, video=workspace / "videos" / "clip.mp4")
+    app = Host(VideoSection(), workspace, video=workspace / "videos" / "clip.mp4")
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -288,7 +289,7 @@ async def test_go_to_the_units_start_and_play_its_span(workspace: Path) -> None:
 
 @pytest.mark.mpv
 async def test_mpv_killed_is_restarted_at_the_same_place(workspace: Path) -> None:
-    app = Host(VideoSettings(), workspace, video=workspace / "videos" / "clip.mp4")
+    app = Host(VideoSection(), workspace, video=workspace / "videos" / "clip.mp4")
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -308,7 +309,7 @@ async def test_mpv_killed_is_restarted_at_the_same_place(workspace: Path) -> Non
 
 @pytest.mark.mpv
 async def test_closed_mpv_is_started_again_by_a_transport_key(workspace: Path) -> None:
-    app = Host(VideoSettings(), workspace, video=workspace / "videos" / "clip.mp4")
+    app = Host(VideoSection(), workspace, video=workspace / "videos" / "clip.mp4")
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -330,7 +331,7 @@ async def test_attach_to_a_running_mpv_and_reconnect(workspace: Path, clip: Path
     other = MpvProcess(headless=True, socket_path=socket)
     await other.start()
     try:
-        app = Host(VideoSettings(mpv_socket=os.fspath(socket)), workspace, video=clip)
+        app = Host(VideoSection(mpv_socket=os.fspath(socket)), workspace, video=clip)
         async with app.run_test(size=(100, 24)) as pilot:
             pane = app.query_one(VideoPane)
             await loaded(pilot, pane)
@@ -353,7 +354,7 @@ async def test_attach_to_a_running_mpv_and_reconnect(workspace: Path, clip: Path
 
 @pytest.mark.mpv
 async def test_mpv_stops_with_the_app(workspace: Path) -> None:
-    app = Host(VideoSettings(), workspace, video=workspace / "videos" / "clip.mp4")
+    app = Host(VideoSection(), workspace, video=workspace / "videos" / "clip.mp4")
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
@@ -370,7 +371,7 @@ async def test_mpv_stops_with_the_app(workspace: Path) -> None:
 async def test_without_mpv_the_pane_says_how_to_install_it(tmp_path: Path) -> None:
     (tmp_path / "videos").mkdir()
     (tmp_path / "videos" / "clip.mp4").write_bytes(b"")  # never played: no mpv
-    app = Host(VideoSettings(mpv="definitely-not-an-mpv-binary"), tmp_path,
+    app = Host(VideoSection(mpv="definitely-not-an-mpv-binary"), tmp_path,
                sources=("videos/clip.mp4",))
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
@@ -404,7 +405,7 @@ def test_finding_the_video_and_its_log(tmp_path: Path) -> None:
                       root=tmp_path, video_dirs=[videos]) is None
     assert find_video(sources=[f"file://{videos}/tea.mp4"], root=tmp_path) == (
         videos / "tea.mp4").resolve()
-    settings = VideoSettings(video="videos/tea.mp4")
+    settings = VideoSection(video="videos/tea.mp4")
     assert find_video(sources=["missing.mp4"], subgraph_path=sub, root=tmp_path,
                       settings=settings) == (videos / "tea.mp4").resolve()
     assert source_candidates("", sub, tmp_path) == []
@@ -415,24 +416,24 @@ def test_finding_the_video_and_its_log(tmp_path: Path) -> None:
     assert find_timelog(video, root=tmp_path, log_dirs=[logs]) == logs / "tea.txt"
     (videos / "tea.srt").write_text("")
     assert find_timelog(video, root=tmp_path, log_dirs=[logs]) == videos / "tea.srt"
-    assert find_timelog(video, root=tmp_path, settings=VideoSettings(timelog="logs/x.vtt")) == (
+    assert find_timelog(video, root=tmp_path, settings=VideoSection(timelog="logs/x.vtt")) == (
         tmp_path / "logs" / "x.vtt")
     assert find_timelog(None, root=tmp_path) is None
 
 
 def test_video_settings() -> None:
-    settings = VideoSettings.model_validate({"reaction_offset_ms": 200, "mpv_args": "--mute=yes",
+    settings = VideoSection.model_validate({"reaction_offset_ms": 200, "mpv_args": "--mute=yes",
                                              "video": "", "mpv": ""})
     assert settings.mpv_args == ["--mute=yes"] and settings.video is None
     assert settings.mpv == "mpv"
     with pytest.raises(ValueError, match="reaction_offset_ms"):
-        VideoSettings.model_validate({"reaction_offset_ms": 20_000})
+        VideoSection.model_validate({"reaction_offset_ms": 20_000})
     with pytest.raises(ValueError, match="mpv_sockt"):
-        VideoSettings.model_validate({"mpv_sockt": "/tmp/x"})
+        VideoSection.model_validate({"mpv_sockt": "/tmp/x"})
 
 
 async def test_pane_commands_are_checked() -> None:
-    app = Host(VideoSettings(mpv="definitely-not-an-mpv-binary"), Path.cwd())
+    app = Host(VideoSection(mpv="definitely-not-an-mpv-binary"), Path.cwd())
     async with app.run_test() as pilot:
         with pytest.raises(ValueError, match="unknown video command"):
             app.action_video("explode")

@@ -10,7 +10,8 @@ import pytest
 from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.video.controller import PlayerState, VideoController
-from foon_tui.video.locate import VideoChoice, VideoSettings, resolve_video
+from foon_tui.annotate.config import VideoSection
+from foon_tui.video.locate import VideoChoice, resolve_video
 from foon_tui.video.marking import MarkRefused
 
 TIMEOUT = 15.0
@@ -29,7 +30,7 @@ def test_the_source_header_comes_first(ws: Path) -> None:
     sub = ws / "subgraphs" / "0200-cheese_sandwich.txt"
     choice = resolve_video(sources=["videos/sandwich.mp4"], subgraph_path=sub, root=ws,
                            chosen=ws / "videos" / "chosen.mp4",
-                           settings=VideoSettings(video="videos/default.mp4"))
+                           settings=VideoSection(video="videos/default.mp4"))
     assert choice == VideoChoice((ws / "videos" / "sandwich.mp4").resolve(), "source",
                                  "from its # Source: header")
 
@@ -37,7 +38,7 @@ def test_the_source_header_comes_first(ws: Path) -> None:
 def test_then_the_chosen_one_then_foon_toml(ws: Path) -> None:
     sub = ws / "subgraphs" / "0005-chipotle-bean_sandwich.txt"
     urls = ["https://www.youtube.com/watch?v=abc", "https://example.org/recipe"]
-    settings = VideoSettings(video="videos/default.mp4")
+    settings = VideoSection(video="videos/default.mp4")
     chosen = resolve_video(sources=urls, subgraph_path=sub, root=ws,
                            chosen=ws / "videos" / "chosen.mp4", settings=settings)
     assert (chosen.video.name, chosen.origin) == ("chosen.mp4", "chosen")
@@ -49,7 +50,7 @@ def test_no_video_says_why(ws: Path) -> None:
     sub = ws / "subgraphs" / "0005-chipotle-bean_sandwich.txt"
     choice = resolve_video(sources=["https://www.youtube.com/watch?v=abc"], subgraph_path=sub,
                            root=ws, chosen=ws / "videos" / "gone.mp4",
-                           settings=VideoSettings(video="videos/missing.mp4"))
+                           settings=VideoSection(video="videos/missing.mp4"))
     assert choice.video is None and choice.origin == "none" and not choice.found
     assert choice.reason == (
         "0005-chipotle-bean_sandwich.txt has no video: its # Source: names no local video "

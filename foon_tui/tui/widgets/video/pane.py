@@ -27,6 +27,7 @@ from textual.css.query import NoMatches
 from textual.widget import Widget
 from textual.widgets import Static
 
+from ....annotate.config import VideoSection
 from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
 from ....video.timelog import TimelogError, append_mark, marks_path_for
 from ....times import Reading, TimeFormat, format_clock
@@ -35,7 +36,6 @@ from ....video.controller import (
     PlayerState,
     VideoController,
     VideoError,
-    VideoSettings,
     find_timelog,
     find_video,
     list_media,
@@ -140,7 +140,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
 
     def __init__(
         self,
-        settings: VideoSettings | None = None,
+        settings: VideoSection | None = None,
         *,
         root: Path | None = None,
         video_dirs: Sequence[Path] = (),
@@ -153,7 +153,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         classes: str | None = None,
     ) -> None:
         super().__init__(id=id, classes=classes)
-        self.settings = settings or VideoSettings()
+        self.settings = settings or VideoSection()
         self.root = (root or Path.cwd()).resolve()
         self.video_dirs = list(video_dirs)
         self.log_dirs = list(log_dirs)
