@@ -64,7 +64,7 @@ def test_no_video_says_why(ws: Path) -> None:
 def test_a_source_naming_a_file_that_is_not_a_video_is_not_played(ws: Path) -> None:
     (ws / "notes.txt").write_text("not a video")
     choice = resolve_video(sources=["notes.txt", "/etc/passwd"], root=ws,
-                           chosen=ws / "notes.txt", settings=VideoSettings(video="notes.txt"))
+                           chosen=ws / "notes.txt", settings=VideoSection(video="notes.txt"))
     assert choice.video is None
     assert "(notes.txt, /etc/passwd)" in choice.reason
 
