@@ -233,3 +233,26 @@ def compute(index: UniversalIndex, results: Sequence[ParseResult], *,
         data["centrality"] = centrality(index, top)
     return data
 
+
+
+def timeline(spans: Iterable[tuple[float, float]], length: float, width: int = 60) -> str:
+    """A one-line bar of ``width`` cells over 0..``length`` seconds: ``█`` where a span
+    covers at least half the cell, ``▌`` where it covers some of it, ``·`` elsewhere."""
+    if length <= 0 or width <= 0:
+        return ""
+    cell = length / width
+    cover = [0.0] * width
+    for a, b in spans:
+        a, b = max(a, 0.0), min(b, length)
+        first = min(int(a // cell), width - 1)
+        for i in range(first, width):
+            lo, hi = i * cell, (i + 1) * cell
+            if lo >= b:
+                break
+            cover[i] += max(0.0, min(hi, b) - max(lo, a))
+    return "".join("█" if c >= cell / 2 else ("▌" if c > 0 else "·") for c in cover)
+
+
+def file_spans(result: ParseResult) -> list[tuple[float, float]]:
+    """The known (start, end) seconds of a parsed file's units."""
+    return [(a, b) for a, b, _ in _spans(result)[0]]

@@ -64,3 +64,35 @@ def export(units: Sequence[FunctionalUnit], fmt: str, *, goals: Iterable[Identit
 
         return Exported(render(source, fmt))
     return Exported(source.encode())
+
+
+EXTENSIONS = {"dot": ".dot", "svg": ".svg", "png": ".png", "pdf": ".pdf",
+              "graphml": ".graphml", "json-graph": ".json"}
+
+
+def save_new(exported: Exported, folder, stem: str, fmt: str) -> list:
+    """Write ``exported`` under ``folder`` as ``stem.<ext>`` (pddl: a ``stem-pddl/`` folder),
+    never over an existing file: ``stem-2``, ``stem-3``... Returns the paths written."""
+    import os
+    from pathlib import Path
+
+    from ..atomic import write_atomic
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    suffix = "-pddl" if fmt == "pddl" else EXTENSIONS[fmt]
+    n = 1
+    while True:
+        target = folder / f"{stem}{'' if n == 1 else f'-{n}'}{suffix}"
+        if not os.path.lexists(target):
+            break
+        n += 1
+    if fmt != "pddl":
+        write_atomic(target, exported.data)
+        return [target]
+    target.mkdir()
+    written = []
+    for name, data in exported.files.items():
+        write_atomic(target / name, data)
+        written.append(target / name)
+    return written

@@ -160,3 +160,12 @@ def test_counts_duplicates_missing_motions_and_dead_ends(tmp_path):
     data = compute(index, results, rates={}, kitchens=[], with_centrality=False)
     assert data["dead_ends"] == {"count": 1, "objects": [{"object": "egg (whole)", "units": 1}]}
     assert data["frequencies"]["motions"][0] == {"label": "crack", "count": 1}
+
+
+def test_timeline_bar_marks_covered_cells():
+    from foon_tui.stats import timeline
+
+    # 0..100 s in 10 cells of 10 s: 0-20 full, 25-27 partly, 90-100 full.
+    assert timeline([(0, 20), (25, 27), (90, 100)], 100, 10) == "██▌······█"
+    assert timeline([], 100, 4) == "····" and timeline([(1, 2)], 0, 4) == ""
+    assert timeline([(10.0, 20.0), (15, 60)], 60, 6) == "·█████"

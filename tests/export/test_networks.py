@@ -90,3 +90,19 @@ def test_shared_subgraph_loads_whole(fmt, foon111):
     motions = [d for _, d in back.nodes(data=True) if d["kind"] == "motion"]
     assert len(motions) == len(index) and all(d["provenance"] for d in motions)
     assert any(d.get("start_seconds") is not None for d in motions)
+
+
+def test_save_new_never_overwrites(tmp_path):
+    from foon_tui.export.formats import export, save_new
+
+    units = parse_text(SALAD, "salad.txt").subgraph.units
+    dot = export(units, "dot")
+    first = save_new(dot, tmp_path / "exports", "salad", "dot")
+    second = save_new(dot, tmp_path / "exports", "salad", "dot")
+    assert [p.name for p in first + second] == ["salad.dot", "salad-2.dot"]
+    assert first[0].read_bytes() == dot.data
+    plan = export(units, "pddl", goals=[build(units).objects[units[-1].outputs[-1].key]
+                                        .identity])
+    written = save_new(plan, tmp_path / "exports", "salad", "pddl")
+    assert [p.relative_to(tmp_path).as_posix() for p in written] == [
+        "exports/salad-pddl/domain.pddl", "exports/salad-pddl/problem.pddl"]
