@@ -24,11 +24,20 @@ from .model import (
 )
 
 
-@dataclass(frozen=True, slots=True)
 class AddResult:
-    added: bool  # False when an identical unit was already there
-    unit: FunctionalUnit  # the stored unit (the first copy seen)
-    provenance: tuple[Provenance, ...]  # every known copy, the first one first
+    """What :meth:`UniversalIndex.add` did: ``added`` is False for a duplicate."""
+
+    __slots__ = ("_copies", "added", "unit")
+
+    def __init__(self, added: bool, unit: FunctionalUnit, copies) -> None:
+        self.added = added  # False when an identical unit was already there
+        self.unit = unit  # the stored unit (the first copy seen)
+        self._copies = copies
+
+    @property
+    def provenance(self) -> tuple[Provenance, ...]:
+        """Every known copy, the first one first (made on demand: O(copies))."""
+        return tuple(self._copies)
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,7 +99,7 @@ def _bump(counter: Counter[str], label: str, sign: int) -> None:
 class UniversalIndex:
     def __init__(self, units: Iterable[FunctionalUnit] = ()) -> None:
         self._units: dict[UnitKey, FunctionalUnit] = {}
-        self._prov: dict[UnitKey, list[Provenance]] = {}
+        self._prov: dict[UnitKey, dict[Provenance, None]] = {}  # ordered sets of copies
         self._by_file: dict[str, dict[UnitKey, None]] = {}
         # Built on the first lookup, then kept up to date by add/remove: loading a
         # FOON to merge it never pays for them.
@@ -108,26 +117,27 @@ class UniversalIndex:
 
     # --- mutation ----------------------------------------------------------
     def add(self, unit: FunctionalUnit) -> AddResult:
-        """Add one unit; O(1) expected in the number of units already stored."""
+        """Add one unit; O(1) expected in the number of units already stored (and copies)."""
         key = unit.key
         prov = self._prov.get(key)
         if prov is not None:
+            by_file = self._by_file
             for p in unit.provenance:
-                if p not in prov:
-                    prov.append(p)
+                if p not in prov:  # a dict used as an ordered set: O(1) for duplicates
+                    prov[p] = None
                     if p.file is not None:
-                        self._by_file.setdefault(p.file, {})[key] = None
+                        by_file.setdefault(p.file, {})[key] = None
             self.version += 1
-            return AddResult(False, self._units[key], tuple(prov))
+            return AddResult(False, self._units[key], prov)
         self.version += 1
         self._units[key] = unit
-        self._prov[key] = list(unit.provenance)
+        self._prov[key] = dict.fromkeys(unit.provenance)
         for p in unit.provenance:
             if p.file is not None:
                 self._by_file.setdefault(p.file, {})[key] = None
         if self._lookups is not None:
             self._lookups.count(key, unit, +1)
-        return AddResult(True, unit, tuple(unit.provenance))
+        return AddResult(True, unit, unit.provenance)
 
     def remove(self, unit: FunctionalUnit | UnitKey, provenance: Provenance | None = None) -> bool:
         """Drop one copy (``provenance``) or the whole unit; the unit goes once no copy is left."""
@@ -135,28 +145,40 @@ class UniversalIndex:
         prov = self._prov.get(key)
         if prov is None:
             return False
-        gone = [p for p in prov if provenance is None or p == provenance]
-        if not gone:
+        if provenance is None:
+            gone = list(prov)
+        elif provenance in prov:
+            gone = [provenance]
+        else:
             return False
         self.version += 1
         for p in gone:
-            prov.remove(p)
-            if p.file is not None and not any(q.file == p.file for q in prov):
-                self._by_file.get(p.file, {}).pop(key, None)
-        if not prov:
-            stored = self._units.pop(key)
-            del self._prov[key]
-            if self._lookups is not None:
-                self._lookups.count(key, stored, -1)
+            del prov[p]
+        for file in {p.file for p in gone if p.file is not None}:
+            if not any(q.file == file for q in prov):
+                self._by_file.get(file, {}).pop(key, None)
+        self._drop_if_gone(key, prov)
         return True
 
     def remove_file(self, file: str) -> int:
         """Drop every copy that came from ``file`` (before re-adding its new contents)."""
         keys = list(self._by_file.pop(file, {}))
         for key in keys:
-            for p in [p for p in self._prov.get(key, []) if p.file == file]:
-                self.remove(key, p)
+            prov = self._prov.get(key)
+            if prov is None:
+                continue
+            for p in [p for p in prov if p.file == file]:
+                del prov[p]
+            self.version += 1
+            self._drop_if_gone(key, prov)
         return len(keys)
+
+    def _drop_if_gone(self, key: UnitKey, prov: dict[Provenance, None]) -> None:
+        if not prov:
+            stored = self._units.pop(key)
+            del self._prov[key]
+            if self._lookups is not None:
+                self._lookups.count(key, stored, -1)
 
     def _look(self) -> _Lookups:
         if self._lookups is None:
@@ -202,8 +224,12 @@ class UniversalIndex:
 
     def units(self) -> list[FunctionalUnit]:
         """Units in insertion order, each with the provenance of all its copies."""
-        return [u.model_copy(update={"provenance": tuple(self._prov[k])})
-                for k, u in self._units.items()]
+        out = []
+        prov = self._prov
+        for k, u in self._units.items():
+            p = tuple(prov[k])
+            out.append(u if p == u.provenance else u.model_copy(update={"provenance": p}))
+        return out
 
     def producers(self, obj: ObjectNode | ObjectKey) -> list[FunctionalUnit]:
         key = obj if isinstance(obj, tuple) else obj.key

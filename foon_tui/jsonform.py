@@ -1,4 +1,4 @@
-"""The JSON form of a subgraph: the pydantic model dumped as JSON.
+"""The JSON form of a subgraph: the boundary's pydantic model dumped as JSON.
 
 It carries everything the text form does (layout and raw lines included), so
 text -> JSON -> text is lossless. The contract is ``schemas/subgraph.v1.schema.json``.
@@ -8,13 +8,15 @@ from __future__ import annotations
 
 from pydantic import ValidationError
 
+from . import boundary
 from .diagnostics import Diagnostic
 from .model import Subgraph
 from .names import name_problem, shorten, subgraph_problems
 
 
 def to_json(sub: Subgraph, *, indent: int | None = 2) -> str:
-    return sub.model_dump_json(indent=indent, exclude_defaults=True) + "\n"
+    dumped = boundary.to_boundary(sub).model_dump_json(indent=indent, exclude_defaults=True)
+    return dumped + "\n"
 
 
 def from_json(text: str, path: str = "<string>") -> tuple[Subgraph | None, list[Diagnostic]]:
@@ -25,7 +27,7 @@ def from_json(text: str, path: str = "<string>") -> tuple[Subgraph | None, list[
     here, so nothing read from JSON can write units of its own.
     """
     try:
-        sub = Subgraph.model_validate_json(text)
+        sub = boundary.to_lean(boundary.Subgraph.model_validate_json(text))
     except ValidationError as exc:
         diags = []
         for err in exc.errors()[:20]:

@@ -1,20 +1,22 @@
 """The FOON data model: objects, states, motions, functional units, subgraphs.
 
-Models are immutable values (``frozen``): edits make new ones with
-``model_copy(update=...)``, so a parsed object can be shared between units and
-between the universal FOON and the file it came from.
+Models are immutable values: edits make new ones with ``model_copy(update=...)``,
+so a parsed object can be shared between units and between the universal FOON and
+the file it came from. They are plain ``__slots__`` classes (a third of the memory
+of pydantic models and no validation cost per node); the pydantic mirrors that
+generate the JSON Schemas and validate the JSON form live in :mod:`foon_tui.boundary`.
 
 Identity keys (``.key``) follow the FOON definition: an object is its label and
 its states (with their related objects or ingredients), order-insensitive, with
 ingredients as a multiset; a unit is its motion label and the multisets of its
 inputs and outputs. IDs, motion flags, times and provenance are not identity.
+Object keys are interned: equal objects share one key tuple.
 """
 
 from __future__ import annotations
 
+from operator import attrgetter
 from typing import Literal
-
-from pydantic import BaseModel, ConfigDict, Field, RootModel, model_validator
 
 SCHEMA_VERSION = "1"
 
@@ -24,86 +26,200 @@ StateKey = tuple[str, str, tuple[str, ...]]
 ObjectKey = tuple[str, tuple[StateKey, ...]]
 UnitKey = tuple[str, tuple[ObjectKey, ...], tuple[ObjectKey, ...]]
 
+_set = object.__setattr__
+_new = object.__new__
 
-_RAW = (
-    "The line as read, written back unchanged while it still says the same thing; "
-    "null for nodes made in memory."
-)
-
-
-class cached_key:
-    """Like functools.cached_property, without its lock (identity keys are hot in merges)."""
-
-    def __init__(self, fn) -> None:
-        self.fn = fn
-        self.name = fn.__name__
-        self.__doc__ = fn.__doc__
-
-    def __get__(self, obj, cls=None):
-        if obj is None:
-            return self
-        value = self.fn(obj)
-        obj.__dict__[self.name] = value
-        return value
+# Equal object keys share one tuple (memory at a million units); cleared when it grows
+# past what any real FOON needs, which only costs sharing, never correctness.
+_KEYS: dict[tuple, tuple] = {}
+_KEYS_LIMIT = 1_000_000
 
 
-class _Value(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", ignored_types=(cached_key,))
-
-    def model_copy(self, *, update=None, deep: bool = False):
-        # pydantic copies __dict__ whole, which would carry cached keys and renderings
-        # over to a value whose fields the update changed.
-        copied = super().model_copy(update=update, deep=deep)
-        fields = type(self).model_fields
-        for name in [n for n in copied.__dict__ if n not in fields]:
-            del copied.__dict__[name]
-        return copied
+def intern_key(key: tuple) -> tuple:
+    hit = _KEYS.get(key)
+    if hit is None:
+        if len(_KEYS) >= _KEYS_LIMIT:
+            _KEYS.clear()
+        _KEYS[key] = hit = key
+    return hit
 
 
-class State(_Value):
+class Value:
+    """Base of the immutable values: equality, hash, copy and dump by their fields.
+
+    ``FIELDS`` lists a class's fields in schema order; ``_CACHES`` its cached slots
+    (identity key, renderings), which a copy does not carry over.
+    """
+
+    __slots__ = ()
+    FIELDS: tuple[str, ...] = ()
+    DEFAULTS: dict = {}
+    _CACHES: tuple[str, ...] = ()
+    _REPR_SKIP: frozenset[str] = frozenset({"raw"})
+    _values = staticmethod(lambda self: ())
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"{type(self).__name__} is immutable; use model_copy(update=...)")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"{type(self).__name__} is immutable")
+
+    def __eq__(self, other):
+        if type(other) is not type(self):
+            return NotImplemented
+        return self is other or self._values(self) == other._values(other)
+
+    def __hash__(self):
+        return hash((type(self).__name__, self._values(self)))
+
+    def __repr__(self) -> str:
+        shown = ", ".join(f"{f}={getattr(self, f)!r}" for f in self.FIELDS
+                          if f not in self._REPR_SKIP)
+        return f"{type(self).__name__}({shown})"
+
+    def __getstate__(self):
+        return self._values(self)
+
+    def __setstate__(self, state):
+        for f, v in zip(self.FIELDS, state):
+            _set(self, f, v)
+        for c in self._CACHES:
+            _set(self, c, None)
+
+    @classmethod
+    def model_construct(cls, **values):
+        """A value from trusted fields, without checks (missing ones take their default)."""
+        new = _new(cls)
+        defaults = cls.DEFAULTS
+        for f in cls.FIELDS:
+            _set(new, f, values[f] if f in values else _default(defaults[f]))
+        for c in cls._CACHES:
+            _set(new, c, None)
+        return new
+
+    def model_copy(self, *, update: dict | None = None, deep: bool = False):
+        """A copy with ``update`` applied; cached keys and renderings are not carried over."""
+        cls = type(self)
+        new = _new(cls)
+        update = update or {}
+        unknown = set(update) - set(cls.FIELDS)
+        if unknown:
+            raise ValueError(f"{cls.__name__} has no field {sorted(unknown)[0]!r}")
+        for f in cls.FIELDS:
+            _set(new, f, update[f] if f in update else getattr(self, f))
+        for c in cls._CACHES:
+            _set(new, c, None)
+        return new
+
+    def model_dump(self, *, mode: str = "python", exclude=None) -> dict:
+        """The fields as a dict, nested values as dicts (``mode="json"``: tuples as lists)."""
+        skip = exclude or ()
+        return {f: _dump(getattr(self, f), mode) for f in self.FIELDS if f not in skip}
+
+
+def _default(value):
+    return value() if callable(value) else value
+
+
+def _dump(value, mode: str):
+    if isinstance(value, Value):
+        return value.model_dump(mode=mode)
+    if isinstance(value, (tuple, list)):
+        items = [_dump(v, mode) for v in value]
+        return items if mode == "json" or isinstance(value, list) else tuple(items)
+    if isinstance(value, dict):
+        return {k: _dump(v, mode) for k, v in value.items()}
+    return value
+
+
+def _value_class(cls):
+    """Fill in ``_values`` (the fields as one tuple) from ``FIELDS``."""
+    fields = cls.FIELDS
+    getter = attrgetter(*fields) if len(fields) > 1 else (lambda self: (getattr(self, fields[0]),))
+    cls._values = staticmethod(getter)
+    return cls
+
+
+def _label(cls: str, label) -> str:
+    if not isinstance(label, str) or not label:
+        raise ValueError(f"{cls} label must be a non-empty string")
+    return label
+
+
+@_value_class
+class State(Value):
     """One state of an object, e.g. ``chopped``, ``in [bowl]``, ``contains {salt,pepper}``."""
 
-    label: str = Field(min_length=1, description="The state's name, e.g. 'in' or 'chopped'.")
-    id: int | None = Field(None, description="The S<id> of the indexed dialect.")
-    related: tuple[str, ...] | None = Field(
-        None, description="Objects in square brackets: one '[bowl]' or a list '[a,b]'."
-    )
-    ingredients: tuple[str, ...] | None = Field(
-        None, description="Ingredients in braces '{a,b}', a multiset."
-    )
-    raw: str | None = Field(None, repr=False, description=_RAW)
+    __slots__ = ("label", "id", "related", "ingredients", "raw", "_key")
+    FIELDS = ("label", "id", "related", "ingredients", "raw")
+    DEFAULTS = {"label": None, "id": None, "related": None, "ingredients": None, "raw": None}
+    _CACHES = ("_key",)
 
-    @model_validator(mode="after")
-    def _one_relation(self) -> State:
-        if self.related is not None and self.ingredients is not None:
+    def __init__(self, label: str, id: int | None = None,
+                 related: tuple[str, ...] | None = None,
+                 ingredients: tuple[str, ...] | None = None, raw: str | None = None) -> None:
+        if related is not None and ingredients is not None:
             raise ValueError("a state has either [related objects] or {ingredients}, not both")
-        return self
+        _set(self, "label", _label("state", label))
+        _set(self, "id", id)
+        _set(self, "related", None if related is None else tuple(related))
+        _set(self, "ingredients", None if ingredients is None else tuple(ingredients))
+        _set(self, "raw", raw)
+        _set(self, "_key", None)
 
-    @cached_key
+    @property
     def key(self) -> StateKey:
-        if self.ingredients is not None:
-            return (self.label, "{", tuple(sorted(self.ingredients)))
-        if self.related is not None:
-            return (self.label, "[", tuple(sorted(self.related)))
-        return (self.label, "", ())
+        k = self._key
+        if k is None:
+            if self.ingredients is not None:
+                k = (self.label, "{", tuple(sorted(self.ingredients)))
+            elif self.related is not None:
+                k = (self.label, "[", tuple(sorted(self.related)))
+            else:
+                k = (self.label, "", ())
+            _set(self, "_key", k)
+        return k
 
 
-class ObjectNode(_Value):
+@_value_class
+class ObjectNode(Value):
     """An object node: label, ordered states and, in the indexed dialect, its slot's flags."""
 
-    label: str = Field(min_length=1)
-    id: int | None = Field(None, description="The O<id> of the indexed dialect.")
-    motion_flag: bool | None = Field(
-        None, description="Whether the object moves in this unit (indexed dialect's 0/1)."
-    )
-    category: str | None = Field(None, description="Optional fourth field of an indexed O line.")
-    marked: bool = Field(False, description="A trailing '!' field on an indexed O line.")
-    states: tuple[State, ...] = ()
-    raw: str | None = Field(None, repr=False, description=_RAW)
+    __slots__ = ("label", "id", "motion_flag", "category", "marked", "states", "raw",
+                 "_key", "_memo")
+    FIELDS = ("label", "id", "motion_flag", "category", "marked", "states", "raw")
+    DEFAULTS = {"label": None, "id": None, "motion_flag": None, "category": None,
+                "marked": False, "states": (), "raw": None}
+    _CACHES = ("_key", "_memo")
 
-    @cached_key
+    def __init__(self, label: str, id: int | None = None, motion_flag: bool | None = None,
+                 category: str | None = None, marked: bool = False,
+                 states: tuple[State, ...] = (), raw: str | None = None) -> None:
+        _set(self, "label", _label("object", label))
+        _set(self, "id", id)
+        _set(self, "motion_flag", motion_flag)
+        _set(self, "category", category)
+        _set(self, "marked", marked)
+        _set(self, "states", tuple(states))
+        _set(self, "raw", raw)
+        _set(self, "_key", None)
+        _set(self, "_memo", None)
+
+    @property
     def key(self) -> ObjectKey:
-        return (self.label, tuple(sorted(s.key for s in self.states)))
+        k = self._key
+        if k is None:
+            k = intern_key((self.label, tuple(sorted([s.key for s in self.states]))))
+            _set(self, "_key", k)
+        return k
+
+    def memo(self) -> dict:
+        """Per-node store for values derived from it (renderings); a copy starts empty."""
+        m = self._memo
+        if m is None:
+            m = {}
+            _set(self, "_memo", m)
+        return m
 
     @property
     def container(self) -> str | None:
@@ -114,91 +230,151 @@ class ObjectNode(_Value):
         return None
 
 
-class TimePoint(_Value):
+@_value_class
+class TimePoint(Value):
     """One end of a time span: known seconds, or unknown (``Assumed``), with its text."""
 
-    text: str = Field(description="The time exactly as written in the file.")
-    seconds: float | None = Field(None, description="Seconds into the video; null if unknown.")
-    assumed: bool = Field(False, description="True for Assumed/assumed/Assume placeholders.")
+    __slots__ = ("text", "seconds", "assumed")
+    FIELDS = ("text", "seconds", "assumed")
+    DEFAULTS = {"text": None, "seconds": None, "assumed": False}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, text: str, seconds: float | None = None, assumed: bool = False) -> None:
+        _set(self, "text", text)
+        _set(self, "seconds", seconds)
+        _set(self, "assumed", assumed)
 
     @property
     def known(self) -> bool:
         return self.seconds is not None
 
 
-class TimeSpan(_Value):
-    start: TimePoint
-    end: TimePoint
-    separator: Literal[",", "-"] = Field(",", description="How '<start,end>' forms join the two.")
+@_value_class
+class TimeSpan(Value):
+    __slots__ = ("start", "end", "separator")
+    FIELDS = ("start", "end", "separator")
+    DEFAULTS = {"start": None, "end": None, "separator": ","}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, start: TimePoint, end: TimePoint,
+                 separator: Literal[",", "-"] = ",") -> None:
+        _set(self, "start", start)
+        _set(self, "end", end)
+        _set(self, "separator", separator)
 
 
-class Motion(_Value):
+@_value_class
+class Motion(Value):
     """The motion node of a unit."""
 
-    label: str = Field(min_length=1)
-    id: int | None = None
-    composite: bool = Field(False, description="A trailing '*' on the label in the file.")
-    spans: tuple[TimeSpan, ...] = ()
-    time_form: Literal["none", "columns", "angle", "assumed"] = Field(
-        "none",
-        description="How times are written: none, '\\tstart\\tend' columns, '<start,end>' groups, "
-        "or a single 'Assumed'.",
-    )
-    raw: str | None = Field(None, repr=False, description=_RAW)
+    __slots__ = ("label", "id", "composite", "spans", "time_form", "raw")
+    FIELDS = ("label", "id", "composite", "spans", "time_form", "raw")
+    DEFAULTS = {"label": None, "id": None, "composite": False, "spans": (),
+                "time_form": "none", "raw": None}
+
+    def __init__(self, label: str, id: int | None = None, composite: bool = False,
+                 spans: tuple[TimeSpan, ...] = (),
+                 time_form: Literal["none", "columns", "angle", "assumed"] = "none",
+                 raw: str | None = None) -> None:
+        _set(self, "label", _label("motion", label))
+        _set(self, "id", id)
+        _set(self, "composite", composite)
+        _set(self, "spans", tuple(spans))
+        _set(self, "time_form", time_form)
+        _set(self, "raw", raw)
 
 
-class Provenance(_Value):
+@_value_class
+class Provenance(Value):
     """Where a unit was written: file, 1-based line of its first line, and video source."""
 
-    file: str | None = None
-    line: int | None = None
-    source: str | None = None
+    __slots__ = ("file", "line", "source")
+    FIELDS = ("file", "line", "source")
+    DEFAULTS = {"file": None, "line": None, "source": None}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, file: str | None = None, line: int | None = None,
+                 source: str | None = None) -> None:
+        _set(self, "file", file)
+        _set(self, "line", line)
+        _set(self, "source", source)
 
     def __str__(self) -> str:
         return f"{self.file or '<unknown>'}:{self.line or 0}"
 
 
-class FunctionalUnit(_Value):
+@_value_class
+class FunctionalUnit(Value):
     """Input objects -> one motion -> output objects."""
 
-    inputs: tuple[ObjectNode, ...] = ()
-    motion: Motion | None = None
-    outputs: tuple[ObjectNode, ...] = ()
-    provenance: tuple[Provenance, ...] = ()
+    __slots__ = ("inputs", "motion", "outputs", "provenance", "_key")
+    FIELDS = ("inputs", "motion", "outputs", "provenance")
+    DEFAULTS = {"inputs": (), "motion": None, "outputs": (), "provenance": ()}
+    _CACHES = ("_key",)
+    _REPR_SKIP = frozenset()
 
-    @cached_key
+    def __init__(self, inputs: tuple[ObjectNode, ...] = (), motion: Motion | None = None,
+                 outputs: tuple[ObjectNode, ...] = (),
+                 provenance: tuple[Provenance, ...] = ()) -> None:
+        _set(self, "inputs", tuple(inputs))
+        _set(self, "motion", motion)
+        _set(self, "outputs", tuple(outputs))
+        _set(self, "provenance", tuple(provenance))
+        _set(self, "_key", None)
+
+    @property
     def key(self) -> UnitKey:
-        return (
-            self.motion.label if self.motion else "",
-            tuple(sorted(o.key for o in self.inputs)),
-            tuple(sorted(o.key for o in self.outputs)),
-        )
+        k = self._key
+        if k is None:
+            k = (
+                self.motion.label if self.motion else "",
+                tuple(sorted([o.key for o in self.inputs])),
+                tuple(sorted([o.key for o in self.outputs])),
+            )
+            _set(self, "_key", k)
+        return k
 
 
-class Header(_Value):
+@_value_class
+class Header(Value):
     """A ``#`` line, e.g. ``# Source:\\thttp://...``; ``key`` is set for ``# Key: value`` forms."""
 
-    text: str = Field(description="The whole line as written, without its line ending.")
-    key: str | None = None
-    value: str | None = None
+    __slots__ = ("text", "key", "value")
+    FIELDS = ("text", "key", "value")
+    DEFAULTS = {"text": None, "key": None, "value": None}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, text: str, key: str | None = None, value: str | None = None) -> None:
+        _set(self, "text", text)
+        _set(self, "key", key)
+        _set(self, "value", value)
 
 
-class Subgraph(_Value):
+@_value_class
+class Subgraph(Value):
     """A FOON file: its ``#`` lines, its units and enough layout to write it back byte for byte."""
 
-    dialect: Dialect = "indexed"
-    headers: tuple[Header, ...] = ()
-    units: tuple[FunctionalUnit, ...] = ()
-    layout: tuple[str, ...] | None = Field(
-        None,
-        description="Order of the file's lines: '#' for the next header, 'U' for the next unit, "
-        "anything else is a literal line such as '//'. Null means canonical layout.",
-    )
-    newline: Literal["\n", "\r\n"] = "\n"
-    final_newline: bool = True
-    provenance_comments: bool = Field(
-        False, description="Write a '# Provenance:' line before each unit (merged files)."
-    )
+    __slots__ = ("dialect", "headers", "units", "layout", "newline", "final_newline",
+                 "provenance_comments")
+    FIELDS = ("dialect", "headers", "units", "layout", "newline", "final_newline",
+              "provenance_comments")
+    DEFAULTS = {"dialect": "indexed", "headers": (), "units": (), "layout": None,
+                "newline": "\n", "final_newline": True, "provenance_comments": False}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, dialect: Dialect = "indexed", headers: tuple[Header, ...] = (),
+                 units: tuple[FunctionalUnit, ...] = (), layout: tuple[str, ...] | None = None,
+                 newline: Literal["\n", "\r\n"] = "\n", final_newline: bool = True,
+                 provenance_comments: bool = False) -> None:
+        if dialect not in ("indexed", "unindexed"):
+            raise ValueError(f"dialect must be 'indexed' or 'unindexed', not {dialect!r}")
+        _set(self, "dialect", dialect)
+        _set(self, "headers", tuple(headers))
+        _set(self, "units", tuple(units))
+        _set(self, "layout", None if layout is None else tuple(layout))
+        _set(self, "newline", newline)
+        _set(self, "final_newline", final_newline)
+        _set(self, "provenance_comments", provenance_comments)
 
     def header(self, key: str) -> list[str]:
         """Values of every ``# key:`` header, e.g. ``header('Source')``."""
@@ -254,23 +430,40 @@ def _unit_token(layout: list[str], index: int) -> int | None:
     return None
 
 
-class KitchenItem(_Value):
+@_value_class
+class KitchenItem(Value):
     """One entry of an object list such as ``kitchen.json`` or ``goal_nodes.json``."""
 
-    label: str = Field(min_length=1)
-    states: list[str] = Field(default_factory=list, description="Plain states only.")
-    ingredients: list[str] = Field(default_factory=list)
-    container: str | None = None
+    __slots__ = ("label", "states", "ingredients", "container")
+    FIELDS = ("label", "states", "ingredients", "container")
+    DEFAULTS = {"label": None, "states": list, "ingredients": list, "container": None}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, label: str, states: list[str] | None = None,
+                 ingredients: list[str] | None = None, container: str | None = None) -> None:
+        _set(self, "label", _label("object list entry", label))
+        _set(self, "states", list(states or ()))
+        _set(self, "ingredients", list(ingredients or ()))
+        _set(self, "container", container)
+
+    __hash__ = None  # its lists make it a mutable-looking value, as before
 
 
-class ObjectList(RootModel[list[KitchenItem]]):
-    """``kitchen.json`` / ``goal_nodes.json``: a JSON array of objects."""
-
-
-class MotionRates(_Value):
+class MotionRates:
     """Motion success rates, ``label<TAB>rate`` per line as in ``motion.txt``."""
 
-    rates: dict[str, float] = Field(default_factory=dict)
+    __slots__ = ("rates",)
+
+    def __init__(self, rates: dict[str, float] | None = None) -> None:
+        self.rates = dict(rates or {})
+
+    def __eq__(self, other):
+        return isinstance(other, MotionRates) and self.rates == other.rates
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        return f"MotionRates(rates={self.rates!r})"
 
     def get(self, motion: str) -> float | None:
         return self.rates.get(motion)

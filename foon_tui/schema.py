@@ -1,4 +1,4 @@
-"""JSON Schemas generated from the pydantic models: the models are the single source.
+"""JSON Schemas generated from the boundary's pydantic models, the single source.
 
 The exported schemas describe shapes only; rules across fields (an end before
 its start, one id with two labels) need the models, so validation always runs
@@ -13,7 +13,8 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from .model import SCHEMA_VERSION, ObjectList, Subgraph
+from .boundary import ObjectList, Subgraph
+from .model import SCHEMA_VERSION
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 ID_BASE = "urn:foon-tui:schema:"

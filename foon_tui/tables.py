@@ -10,10 +10,8 @@ import json
 from collections.abc import Iterable
 from pathlib import Path
 
-from pydantic import ValidationError
-
 from .errors import FoonError, os_reason
-from .model import KitchenItem, MotionRates, ObjectList
+from .model import KitchenItem, MotionRates
 
 
 class TableError(FoonError):
@@ -61,8 +59,16 @@ def parse_object_list(text: str, path: str = "<string>") -> list[KitchenItem]:
         raise TableError(path, exc.lineno, exc.colno, f"invalid JSON: {exc.msg.lower()}") from None
     if isinstance(raw, dict):  # a single goal object is accepted too
         raw = [raw]
+    items = _fast_items(raw)
+    if items is not None:
+        return items
+    # Something is off (or unusual): the schema's own model says what, in its words.
+    from pydantic import ValidationError
+
+    from .boundary import ObjectList, to_lean
+
     try:
-        return list(ObjectList.model_validate(raw).root)
+        return [to_lean(i) for i in ObjectList.model_validate(raw).root]
     except ValidationError as exc:
         err = exc.errors()[0]
         loc = tuple(err["loc"])
@@ -73,6 +79,38 @@ def parse_object_list(text: str, path: str = "<string>") -> list[KitchenItem]:
             f"object list entry {where}: {err['msg'].lower()} (each entry needs "
             '"label", "states", "ingredients" and "container")',
         ) from None
+
+
+_ITEM_KEYS = frozenset({"label", "states", "ingredients", "container"})
+
+
+def _strings(value) -> bool:
+    return type(value) is list and all(type(v) is str for v in value)
+
+
+def _fast_items(raw) -> list[KitchenItem] | None:
+    """The entries of a plainly valid object list, checked by hand; None for anything else.
+
+    Building pydantic models costs more than the search they feed, so only a list that
+    may be invalid goes through :mod:`foon_tui.boundary`.
+    """
+    if type(raw) is not list:
+        return None
+    out = []
+    for entry in raw:
+        if type(entry) is not dict or not entry.keys() <= _ITEM_KEYS:
+            return None
+        label = entry.get("label")
+        states = entry.get("states", [])
+        ingredients = entry.get("ingredients", [])
+        container = entry.get("container")
+        if (type(label) is not str or not label or not _strings(states)
+                or not _strings(ingredients) or not (container is None or type(container) is str)):
+            return None
+        out.append(KitchenItem.model_construct(label=label, states=list(states),
+                                               ingredients=list(ingredients),
+                                               container=container))
+    return out
 
 
 def load_object_list(path: str | Path) -> list[KitchenItem]:

@@ -105,12 +105,13 @@ def _line(node, canonical: str, dialect: Dialect) -> str:
 
 def render_object(o: ObjectNode, dialect: Dialect) -> list[str]:
     # Parsed objects are shared between units (and immutable), so each is rendered once.
+    memo = o.memo()
     slot = "_lines_" + dialect
-    cached = o.__dict__.get(slot)
+    cached = memo.get(slot)
     if cached is None:
         cached = [_line(o, render_object_line(o, dialect), dialect)]
         cached.extend(_line(s, render_state(s, dialect), dialect) for s in o.states)
-        o.__dict__[slot] = cached
+        memo[slot] = cached
     return cached
 
 
