@@ -220,7 +220,9 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
     # Parsing allocates many small objects and no cycles: the cyclic GC would only
     # rescan them again and again (it doubles the time on the universal FOON).
     with paused_gc():
-        return _Parser(text, path, reading).run()
+        from .scan import scan  # the fast path for plain files; None hands over to the parser
+
+        return scan(text, path, reading) or _Parser(text, path, reading).run()
 
 
 class _Parser:
@@ -373,6 +375,9 @@ class _Parser:
             else:
                 self._bad_kind(ln, raw, head.strip())
         self._close_unit(len(self.lines))
+        return self.finish()
+
+    def finish(self) -> ParseResult:
         sub = Subgraph.model_construct(
             dialect=self.dialect or "indexed",
             headers=tuple(self.headers),

@@ -15,9 +15,6 @@ import math
 from collections import Counter
 from collections.abc import Iterable, Mapping
 
-from rapidfuzz import process
-from rapidfuzz.distance import OSA, Levenshtein
-
 from .diagnostics import Diagnostic
 from .model import FunctionalUnit, MotionRates, ObjectNode
 from .names import name_problem, shorten, unit_names
@@ -77,6 +74,8 @@ def _is_typo(label: str, cand: str) -> bool:
         return False
     if len(wa) == 1 and len(x) < 5:
         return False
+    from rapidfuzz.distance import OSA  # only once a label is off: clean files never pay
+
     return OSA.distance(x, y) <= (1 if len(x) < 8 else 2)
 
 
@@ -103,6 +102,9 @@ class _NearMiss:
         best: tuple[int, int, str] | None = None
         ambiguous = False
         query = label.lower()
+        from rapidfuzz import process
+        from rapidfuzz.distance import Levenshtein
+
         hits = process.extract(query, self.lowered, scorer=Levenshtein.distance,
                                score_cutoff=2, limit=10)
         if " " in query:  # same words in another order are far apart by edit distance

@@ -1,26 +1,38 @@
-"""The result of a search as pydantic models; ``to_json()`` is the CLI's JSON contract."""
+"""The result of a search as plain values; ``to_json()`` is the CLI's JSON contract.
+
+Results are built as plain ``__slots__`` values (no pydantic on the search path), and
+:func:`foon_tui.jsonout.dumps` writes the contract with orjson, the same bytes as
+``json.dumps(indent=2)``.
+"""
 
 from __future__ import annotations
 
-from functools import cached_property
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, computed_field
-
 from ..errors import paused_gc
-from ..model import FunctionalUnit, Subgraph
+from ..model import FunctionalUnit, Subgraph, Value, _set, _value_class
 from .identity import Identity, View
 
+_missing = object()
 
-class Obj(BaseModel):
+
+@_value_class
+class Obj(Value):
     """An object as search sees it: plain states only, ingredients, container."""
 
-    model_config = ConfigDict(frozen=True)
+    __slots__ = ("label", "states", "ingredients", "container")
+    FIELDS = ("label", "states", "ingredients", "container")
+    DEFAULTS = {"label": None, "states": list, "ingredients": list, "container": None}
+    _REPR_SKIP = frozenset()
 
-    label: str
-    states: list[str] = Field(default_factory=list)
-    ingredients: list[str] = Field(default_factory=list)
-    container: str | None = None
+    def __init__(self, label: str, states: list[str] | None = None,
+                 ingredients: list[str] | None = None, container: str | None = None) -> None:
+        _set(self, "label", label)
+        _set(self, "states", list(states or ()))
+        _set(self, "ingredients", list(ingredients or ()))
+        _set(self, "container", container)
+
+    __hash__ = None  # lists inside, as before
 
     @classmethod
     def of_view(cls, v: View) -> Obj:
@@ -32,6 +44,10 @@ class Obj(BaseModel):
         return cls(label=i.label, states=sorted(i.states), ingredients=list(i.ingredients),
                    container=i.container)
 
+    def to_json(self) -> dict:
+        return {"label": self.label, "states": list(self.states),
+                "ingredients": list(self.ingredients), "container": self.container}
+
     def describe(self) -> str:
         """``label (state, state; ingredients: a, b; in container)`` for people."""
         parts = [", ".join(self.states)] if self.states else []
@@ -42,51 +58,105 @@ class Obj(BaseModel):
         return f"{self.label} ({'; '.join(parts)})" if parts else self.label
 
 
-class Source(BaseModel):
-    """Where the unit was written, and whether it can run where it stands."""
 
-    model_config = ConfigDict(frozen=True)
+@_value_class
+class Source(Value):
+    """Where the unit was written, and whether it can run where it stands.
 
-    file: str | None = None
-    line: int | None = None
-    video: str | None = None
-    unmet: list[Obj] = Field(
-        default_factory=list,
-        description="Inputs that neither the kitchen nor an earlier step provides: the tree "
-        "has no executable order here (e.g. a unit that consumes its own output).")
+    ``unmet``: inputs that neither the kitchen nor an earlier step provides: the tree has
+    no executable order here (e.g. a unit that consumes its own output).
+    """
+
+    __slots__ = ("file", "line", "video", "unmet")
+    FIELDS = ("file", "line", "video", "unmet")
+    DEFAULTS = {"file": None, "line": None, "video": None, "unmet": list}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, file: str | None = None, line: int | None = None,
+                 video: str | None = None, unmet: list[Obj] | None = None) -> None:
+        _set(self, "file", file)
+        _set(self, "line", line)
+        _set(self, "video", video)
+        _set(self, "unmet", list(unmet or ()))
+
+    __hash__ = None
+
+    def to_json(self) -> dict:
+        return {"file": self.file, "line": self.line, "video": self.video,
+                "unmet": [o.to_json() for o in self.unmet]}
 
 
-class UnitRef(BaseModel):
+
+@_value_class
+class UnitRef(Value):
     """A unit named by its motion and where it was written."""
 
-    model_config = ConfigDict(frozen=True)
+    FIELDS = ("motion", "file", "line")
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"motion": None, "file": None, "line": None}
+    _REPR_SKIP = frozenset()
 
-    motion: str
-    file: str | None = None
-    line: int | None = None
+    def __init__(self, motion: str, file: str | None = None, line: int | None = None) -> None:
+        _set(self, "motion", motion)
+        _set(self, "file", file)
+        _set(self, "line", line)
+
+    def to_json(self) -> dict:
+        return {"motion": self.motion, "file": self.file, "line": self.line}
 
     def describe(self) -> str:
         return f"{self.motion} ({self.file or '?'}:{self.line or 0})"
 
 
-class BlockedLink(BaseModel):
-    """On the way from the goal to what blocked it: an object and the unit used for it."""
+@_value_class
+class BlockedLink(Value):
+    """On the way from the goal to what blocked it: an object and the unit used for it.
 
-    object: Obj
-    unit: UnitRef
-    others: int = Field(description="Other units that make the object.")
+    ``others``: other units that make the object.
+    """
+
+    FIELDS = ("object", "unit", "others")
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"object": None, "unit": None, "others": None}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, object: Obj, unit: UnitRef, others: int) -> None:  # noqa: A002
+        _set(self, "object", object)
+        _set(self, "unit", unit)
+        _set(self, "others", others)
+
+    __hash__ = None
+
+    def to_json(self) -> dict:
+        return {"object": self.object.to_json(), "unit": self.unit.to_json(),
+                "others": self.others}
 
 
-class Blocked(BaseModel):
-    """Why nothing was found: the first object the search could not get, how it got there."""
+@_value_class
+class Blocked(Value):
+    """Why nothing was found: the first object the search could not get, how it got there.
 
-    object: Obj
-    chain: list[BlockedLink] = Field(
-        default_factory=list, description="From the goal down: each object on the way and "
-        "the unit the search used for it.")
-    tried: list[UnitRef] = Field(
-        default_factory=list, description="Units that make the object, all of which need "
-        "something that cannot be made (empty: no unit makes it).")
+    ``chain``: from the goal down, each object on the way and the unit the search used for
+    it. ``tried``: units that make the object, all of which need something that cannot be
+    made (empty: no unit makes it).
+    """
+
+    FIELDS = ("object", "chain", "tried")
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"object": None, "chain": list, "tried": list}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, object: Obj, chain: list[BlockedLink] | None = None,  # noqa: A002
+                 tried: list[UnitRef] | None = None) -> None:
+        _set(self, "object", object)
+        _set(self, "chain", list(chain or ()))
+        _set(self, "tried", list(tried or ()))
+
+    __hash__ = None
+
+    def to_json(self) -> dict:
+        return {"object": self.object.to_json(), "chain": [c.to_json() for c in self.chain],
+                "tried": [t.to_json() for t in self.tried]}
 
     def describe(self) -> str:
         """One line for people, e.g. for the search pane."""
@@ -104,74 +174,114 @@ class Blocked(BaseModel):
         return text
 
 
-class Step(BaseModel):
-    """One unit of the tree (steps are shared between results: they are frozen)."""
+@_value_class
+class Step(Value):
+    """One unit of the tree (steps are shared between results: they are immutable).
 
-    model_config = ConfigDict(frozen=True)
+    ``success_rate`` comes from the motion table; None when unknown.
+    """
 
-    motion: str
-    success_rate: float | None = Field(description="From the motion table; null when unknown.")
-    inputs: list[Obj]
-    outputs: list[Obj]
-    source: Source
+    __slots__ = ("motion", "success_rate", "inputs", "outputs", "source")
+    FIELDS = ("motion", "success_rate", "inputs", "outputs", "source")
+    DEFAULTS = {"motion": None, "success_rate": None, "inputs": list, "outputs": list,
+                "source": None}
+    _REPR_SKIP = frozenset()
+
+    def __init__(self, motion: str, success_rate: float | None, inputs: list[Obj],
+                 outputs: list[Obj], source: Source) -> None:
+        _set(self, "motion", motion)
+        _set(self, "success_rate", success_rate)
+        _set(self, "inputs", list(inputs))
+        _set(self, "outputs", list(outputs))
+        _set(self, "source", source)
+
+    __hash__ = None
+
+    def to_json(self) -> dict:
+        return {"motion": self.motion, "success_rate": self.success_rate,
+                "inputs": [o.to_json() for o in self.inputs],
+                "outputs": [o.to_json() for o in self.outputs],
+                "source": self.source.to_json()}
 
 
-class SearchResult(BaseModel):
+
+class SearchResult:
     """A task tree and its figures. ``to_json()`` gives the CLI's JSON contract.
+
+    ``found``: the algorithm returned a tree with every leaf in the kitchen (for the
+    paper's four algorithms, as they define it: the tree may still contain a cycle; see
+    ``executable``). ``executable``: the tree's units can run in some order, each input
+    (utensil rule applied) in the kitchen or made by an earlier unit, and the goal is made.
+    ``depth``: units on the longest chain from the goal to a leaf; ``expanded``: objects
+    whose producers the search looked up (for ids: over all depth limits); ``missing``:
+    objects neither in the kitchen nor producible; ``average_success_rate``: mean success
+    rate of the units whose motion has a known rate.
+
+    Set by ``optimal`` only (None otherwise): ``objective`` (units, success or lex);
+    ``optimal``, the tree is proved best (an alternative: proved next best; with no tree,
+    the goal is proved to have none); ``objective_value``, the tree's value (units: unit
+    count; success: sum of -ln(rate); lex: unit count plus that sum over one more than its
+    subgraph total); ``lower_bound``, no executable tree has a lower value; ``gap``,
+    (objective_value - lower_bound) / objective_value, 0 when proved; ``first_seconds``,
+    when the instant (heuristic) tree was ready; ``extra_items`` (--suggest-items), the
+    fewest objects to add to the kitchen for the tree to be executable; ``blocked_by`` (not
+    found), the first object that blocked the tree and the units tried for it.
 
     The steps (``units``) are built from the tree on first access, so that callers who
     only need the figures (``foon compare``) do not pay for them.
     """
 
-    goal: Obj
-    algorithm: str
-    found: bool = Field(description="The algorithm returned a tree with every leaf in the "
-                        "kitchen (for the paper's four algorithms, as they define it: the tree "
-                        "may still contain a cycle; see executable).")
-    executable: bool = Field(description="The tree's units can run in some order, each input "
-                             "(utensil rule applied) in the kitchen or made by an earlier "
-                             "unit, and the goal is made.")
-    unit_count: int
-    depth: int = Field(description="Units on the longest chain from the goal to a leaf.")
-    average_success_rate: float | None = Field(
-        description="Mean success rate of the units whose motion has a known rate.")
-    expanded: int = Field(description="Objects whose producers the search looked up "
-                          "(for ids: over all depth limits).")
-    missing: list[Obj] = Field(description="Objects neither in the kitchen nor producible.")
-    objective: str | None = Field(default=None, description="optimal: units, success or lex.")
-    optimal: bool | None = Field(default=None, description="optimal: the tree is proved best "
-                                 "(an alternative: proved next best); with no tree, the goal "
-                                 "is proved to have none.")
-    objective_value: float | None = Field(
-        default=None, description="optimal: the tree's value (units: unit count; success: sum "
-        "of -ln(rate); lex: unit count plus that sum over one more than its subgraph total).")
-    lower_bound: float | None = Field(
-        default=None, description="optimal: no executable tree has a lower value.")
-    gap: float | None = Field(
-        default=None, description="optimal: (objective_value - lower_bound) / objective_value; "
-        "0 when proved.")
-    first_seconds: float | None = Field(
-        default=None, description="optimal: when the instant (heuristic) tree was ready.")
-    extra_items: list[Obj] | None = Field(
-        default=None, description="--suggest-items: the fewest objects to add to the kitchen "
-        "for the tree to be executable.")
-    blocked_by: Blocked | None = Field(None, description="Not found: the first object that "
-                                       "blocked the tree and the units tried for it.")
-    seconds: float
+    __slots__ = ("_plan", "_presenter", "_units", "algorithm", "average_success_rate",
+                 "blocked_by", "depth", "executable", "expanded", "extra_items",
+                 "first_seconds", "found", "gap", "goal", "lower_bound", "missing", "objective", "objective_value",
+                 "optimal", "seconds", "unit_count")
 
-    # (unit number, numbers of its unmet inputs) in step order, and what turns them into
-    # models: set by the search.
-    _plan: tuple[tuple[int, tuple[int, ...]], ...] = PrivateAttr(default=())
-    _presenter: Any = PrivateAttr(default=None)
+    def __init__(self, goal: Obj, algorithm: str, found: bool, executable: bool,
+                 unit_count: int, depth: int, average_success_rate: float | None,
+                 expanded: int, missing: list[Obj], seconds: float,
+                 objective: str | None = None, optimal: bool | None = None,
+                 objective_value: float | None = None, lower_bound: float | None = None,
+                 gap: float | None = None, first_seconds: float | None = None,
+                 extra_items: list[Obj] | None = None,
+                 blocked_by: Blocked | None = None) -> None:
+        self.goal, self.algorithm, self.found = goal, algorithm, found
+        self.executable = executable
+        self.unit_count, self.depth = unit_count, depth
+        self.average_success_rate, self.expanded = average_success_rate, expanded
+        self.missing, self.seconds = list(missing), seconds
+        self.objective, self.optimal = objective, optimal
+        self.objective_value, self.lower_bound, self.gap = objective_value, lower_bound, gap
+        self.first_seconds = first_seconds
+        self.extra_items = None if extra_items is None else list(extra_items)
+        self.blocked_by = blocked_by
+        # (unit number, numbers of its unmet inputs) in step order, and what turns them
+        # into values: set by the search.
+        self._plan: tuple[tuple[int, tuple[int, ...]], ...] = ()
+        self._presenter: Any = None
+        self._units: Any = _missing
 
-    @computed_field(description="The steps, in an order a robot can execute, leaves first.")
-    @cached_property
+    def __repr__(self) -> str:
+        return (f"SearchResult(goal={self.goal!r}, algorithm={self.algorithm!r}, "
+                f"found={self.found!r}, unit_count={self.unit_count!r}, depth={self.depth!r})")
+
+    def __eq__(self, other):
+        if type(other) is not SearchResult:
+            return NotImplemented
+        return self.to_json() == other.to_json()
+
+    __hash__ = None
+
+    @property
     def units(self) -> list[Step]:
-        if self._presenter is None:
-            return []
-        step = self._presenter.step
-        with paused_gc():  # many small models and no cycles: see search()
-            return [step(u, unmet) for u, unmet in self._plan]
+        """The steps, in an order a robot can execute, leaves first."""
+        if self._units is _missing:
+            if self._presenter is None:
+                self._units = []
+            else:
+                step = self._presenter.step
+                with paused_gc():  # many small values and no cycles: see search()
+                    self._units = [step(u, unmet) for u, unmet in self._plan]
+        return self._units
 
     @property
     def functional_units(self) -> tuple[FunctionalUnit, ...]:
@@ -191,9 +301,32 @@ class SearchResult(BaseModel):
         return [n for n, (_, unmet) in enumerate(self._plan, 1) if unmet]
 
     def to_json(self) -> dict:
-        """The JSON contract, keys in its order."""
-        d = self.model_dump(mode="json")
-        return {k: d[k] for k in CONTRACT_KEYS}
+        """The JSON contract, keys in its order (plain dicts, lists and numbers)."""
+        return {
+            "goal": self.goal.to_json(),
+            "algorithm": self.algorithm,
+            "found": self.found,
+            "executable": self.executable,
+            "units": [s.to_json() for s in self.units],
+            "unit_count": self.unit_count,
+            "depth": self.depth,
+            "average_success_rate": self.average_success_rate,
+            "expanded": self.expanded,
+            "missing": [m.to_json() for m in self.missing],
+            "objective": self.objective,
+            "optimal": self.optimal,
+            "objective_value": self.objective_value,
+            "lower_bound": self.lower_bound,
+            "gap": self.gap,
+            "first_seconds": self.first_seconds,
+            "extra_items": (None if self.extra_items is None
+                            else [o.to_json() for o in self.extra_items]),
+            "blocked_by": None if self.blocked_by is None else self.blocked_by.to_json(),
+            "seconds": self.seconds,
+        }
+
+    def model_dump(self, *, mode: str = "python") -> dict:
+        return self.to_json()
 
     def subgraph(self, dialect: str = "unindexed") -> Subgraph:
         """The tree as a FOON file (units in step order), for ``write.write_text``."""

@@ -252,12 +252,12 @@ def run(args: argparse.Namespace) -> int:
         return (export_tree(found[0], prepared, goal, tables, args)
                 or (0 if found[0].found else 1))
     if args.format == "json":
-        import json
-
         for line in files:
             print(line, file=sys.stderr)
+        from ...jsonout import dumps
+
         data = [r.to_json() for r in found] if args.alternatives else found[0].to_json()
-        sys.stdout.write(json.dumps(data, indent=2) + "\n")
+        sys.stdout.write(dumps(data) + "\n")
     elif args.format == "foon":
         from ...search.render import to_subgraph
         from ...write import write_text

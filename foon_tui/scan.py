@@ -1,0 +1,154 @@
+"""The fast reader: whole unit blocks of a well-formed FOON file at a time.
+
+Most files (every universal FOON, most subgraphs) are plain: ``#`` headers, then
+units between ``//`` lines, each unit optionally preceded by ``# Provenance:`` lines.
+For those, :func:`scan` splits the text into units and each unit into object blocks
+with ``str.split`` (in C) and looks each block up whole, instead of classifying
+every line in Python. Nodes are still built by the full parser's own methods
+(:class:`foon_tui.parse._Parser`), so they are the same values.
+
+Anything unusual (a lone carriage return, a blank or odd line, a comment inside a unit,
+a second motion, any diagnostic at all) makes :func:`scan` return None, and the
+caller runs the full parser, which has the exact diagnostics. So the fast path
+never has to know a diagnostic: it only ever reads files that have none.
+"""
+
+from __future__ import annotations
+
+from .model import FunctionalUnit, ObjectNode, Provenance
+from .parse import _OBJECTS, _CACHE_LIMIT, ParseResult, _Parser, _split
+from .times import Reading
+
+# Object block text (without its leading "O") -> node, for blocks that read cleanly.
+_BLOCKS: dict[str, ObjectNode] = {}
+
+
+class _Unusual(Exception):
+    """Hand the file to the full parser."""
+
+
+def _node_head(line: str, kind: str) -> bool:
+    head = line.split("\t", 1)[0]
+    return head[:1] == kind and (len(head) == 1 or head[1:].isdigit())
+
+
+def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | None:
+    """The parse of a plain file, the same as the full parser's; None when not plain."""
+    plain = text
+    if "\r" in text:
+        if text.count("\r") != text.count("\r\n"):
+            return None  # a lone carriage return
+        plain = text.replace("\r\n", "\n")  # the lines the full parser reads
+    if not plain.endswith("\n//\n"):
+        return None
+    if len(_BLOCKS) > _CACHE_LIMIT:
+        _BLOCKS.clear()
+    p = _Parser(text, path, reading)
+    try:
+        _scan(p, plain)
+    except _Unusual:
+        return None
+    if p.diags:
+        return None
+    return p.finish()
+
+
+def _scan(p: _Parser, text: str) -> None:
+    lines = p.lines
+    ln = 0  # 0-based index of the line being read
+    # The header: '#' lines, then the first '//'.
+    while ln < len(lines) and lines[ln][:1] == "#":
+        p._comment_line(ln + 1, lines[ln])
+        ln += 1
+    if ln >= len(lines) or lines[ln] != "//":
+        raise _Unusual
+    p.layout.append("//")
+    offset = sum(len(x) + 1 for x in lines[: ln + 1])
+    ln += 1  # lines[ln] is now the first line of the first unit
+    chunks = text[offset:-4].split("\n//\n")  # the text ends in "\n//\n"
+    units, spans, layout = p.units, p.unit_spans, p.layout
+    for chunk in chunks:
+        while chunk[:1] == "#":  # '# Provenance:' (or other comment) lines before the unit
+            nl = chunk.find("\n")
+            if nl < 0:
+                raise _Unusual
+            p._comment_line(ln + 1, chunk[:nl])
+            chunk = chunk[nl + 1:]
+            ln += 1
+        kind = chunk[:1]
+        if kind != "O" and kind != "M":
+            raise _Unusual  # a blank line, '//' twice, a state first, junk
+        start = ln + 1
+        n_lines = chunk.count("\n") + 1
+        if p.dialect is None:
+            head = chunk.split("\t", 1)[0]
+            p.dialect = "indexed" if len(head) > 1 else "unindexed"
+        # Split at the motion line: there is at most one.
+        body = "\n" + chunk
+        at = body.find("\nM")
+        if at >= 0:
+            if body.find("\nM", at + 2) >= 0:
+                raise _Unusual
+            eol = body.find("\n", at + 1)
+            motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
+            p.motion = None
+            p._motion_line(start + body.count("\n", 0, at), motion_raw)
+            if p.diags or not _node_head(motion_raw, "M"):
+                raise _Unusual
+            inputs = _objects(p, body[:at]) if at else ()
+            outputs = _objects(p, body[eol:]) if eol >= 0 else ()
+            motion = p.motion
+        else:
+            inputs, motion, outputs = _objects(p, body), None, ()
+        prov = tuple(p.pending_prov) or (Provenance(file=p.path, line=start, source=p.source),)
+        p.pending_prov = []
+        units.append(FunctionalUnit(inputs=inputs, motion=motion, outputs=outputs,
+                                    provenance=prov))
+        ln += n_lines
+        spans.append((start, ln))
+        layout.append("U")
+        layout.append("//")
+        ln += 1  # the '//' line
+
+
+def _objects(p: _Parser, text: str) -> tuple[ObjectNode, ...]:
+    """Object nodes of ``text``: object blocks each starting with "\\nO"."""
+    pieces = text.split("\nO")
+    if pieces[0]:
+        raise _Unusual  # something before the first object line
+    out = []
+    get = _BLOCKS.get
+    for piece in pieces[1:]:
+        node = get(piece)
+        if node is None:
+            node = _read_block(p, piece)
+            _BLOCKS[piece] = node
+        out.append(node)
+    return tuple(out)
+
+
+def _read_block(p: _Parser, piece: str) -> ObjectNode:
+    """One object block, read by the full parser's methods; unusual blocks are refused."""
+    lines = ("O" + piece).split("\n")
+    key = "".join([raw + "\n" for raw in lines])
+    node = _OBJECTS.get(key)
+    if node is not None:
+        return node
+    if not _node_head(lines[0], "O") or not all(_node_head(s, "S") for s in lines[1:]):
+        raise _Unusual
+    states = []
+    for raw in lines[1:]:
+        state = p._state_cache.get(raw)
+        if state is None:
+            fields, ident = _split(raw)
+            state = p._make_state(0, raw, fields, ident)
+            if p.diags:
+                raise _Unusual
+            p._state_cache[raw] = state
+        states.append(state)
+    fields, ident = _split(lines[0])
+    node = p._make_object(0, lines[0], fields, ident, tuple(states))
+    if p.diags:
+        raise _Unusual
+    _OBJECTS[key] = node
+    return node

@@ -1,0 +1,101 @@
+"""The fast reader (scan.py) and the full parser agree on everything they return."""
+
+from __future__ import annotations
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from foon_tui import parse, scan
+from foon_tui.files import expand_paths
+from foon_tui.merge import merge_paths, merged_subgraph
+from foon_tui.write import write_text
+from tests.core.test_properties import FOON_BITS, SETTINGS, subgraphs
+
+FEWER = settings(SETTINGS, max_examples=60)  # the generator is slow; the suite has a budget
+
+
+def _full(text: str, path: str = "f.txt") -> parse.ParseResult:
+    return parse._Parser(text, path).run()
+
+
+def _same(a: parse.ParseResult, b: parse.ParseResult) -> None:
+    assert b.subgraph == a.subgraph
+    assert [u.provenance for u in b.subgraph.units] == [u.provenance for u in a.subgraph.units]
+    assert b.diagnostics == a.diagnostics
+    assert b.unit_spans == a.unit_spans
+    assert b.text_lines == a.text_lines
+    assert b.lines == a.lines
+    assert write_text(b.subgraph) == write_text(a.subgraph)
+
+
+def _check(text: str) -> parse.ParseResult | None:
+    """Both paths on ``text``; the fast one may decline, never disagree."""
+    fast = scan.scan(text, "f.txt")
+    if fast is not None:
+        _same(_full(text), fast)
+        assert not fast.diagnostics
+    _same(_full(text), parse.parse_text(text, "f.txt"))
+    return fast
+
+
+def test_plain_files_of_both_dialects_take_the_fast_path():
+    unindexed = "# Source:\thttp://v\n//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n//\n"
+    indexed = ("//\nO1\tegg\t1\nS2\twhole\nM3\tcrack\t0:01\t0:04\nO1\tegg\t1\n"
+               "S4\tin\t[bowl]\n//\nO5\tsalt\t0\nM6\tpour\t<0:04,0:07>\nO7\tbowl\t0\n"
+               "S8\tcontains\t{salt,egg}\n//\n")
+    for text in (unindexed, indexed, indexed.replace("\n", "\r\n")):
+        assert _check(text) is not None
+
+
+def test_merged_output_with_provenance_lines_takes_the_fast_path(foon111):
+    files, _ = expand_paths([foon111])
+    clean = [f for f in files if parse.read_file(f).ok and not parse.read_file(f).diagnostics]
+    text = write_text(merged_subgraph(merge_paths(clean[:40] + clean[:5]).index))
+    fast = _check(text)
+    assert fast is not None and fast.subgraph.provenance_comments
+    assert all(p.line for u in fast.subgraph.units for p in u.provenance)
+
+
+def test_shared_files_agree(universal_dir, foon111):
+    files, _ = expand_paths([foon111])
+    taken = 0
+    for path in [universal_dir / "FOON.txt", *files]:
+        text = path.read_bytes().decode("utf-8", errors="replace").removeprefix("\ufeff")
+        taken += _check(text) is not None
+    assert taken >= 2  # the universal FOON and many subgraphs are plain
+
+
+def test_unusual_files_go_to_the_full_parser():
+    for text in [
+        "//\nO\tegg\n\nM\tcrack\n//\n",  # blank line in a unit
+        "//\nO\tegg\rM\tcrack\r\n//\r\n",  # a lone CR
+        "//\nO\tegg\r\r\nM\tcrack\r\n//\r\n",  # CR CR LF
+        "//\nS\twhole\nO\tegg\nM\tcrack\n//\n",  # state first: FOON105
+        "//\nO\tegg\nM\tcrack\nM\tboil\n//\n",  # two motions: FOON204
+        "//\nO\tegg\n# note\nM\tcrack\n//\n",  # a comment inside a unit
+        "//\nOx\tegg\nM\tcrack\n//\n",  # bad id: FOON103
+        "//\nO1\tegg\nM2\tcrack\t0:01\t0:04\n//\n",  # no motion flag: FOON104
+        "//\nO\tegg\nM\tcrack\n//\n//\n",  # an empty unit
+        "//\nO\tegg\nM\tcrack\n",  # no closing //
+    ]:
+        assert _check(text) is None, text
+
+
+@FEWER
+@given(subgraphs())
+def test_generated_subgraphs_read_the_same_both_ways(sub):
+    assert _check(write_text(sub)) is not None or any(
+        s.related and len(set(s.related)) < len(s.related)  # FOON109: twice in one [..]
+        for u in sub.units for o in (*u.inputs, *u.outputs) for s in o.states)
+
+
+@FEWER
+@given(subgraphs(), st.lists(st.tuples(st.integers(0, 10_000), FOON_BITS), max_size=4),
+       st.integers(0, 10_000))
+def test_mutated_subgraphs_read_the_same_both_ways(sub, inserts, cut):
+    text = write_text(sub.model_copy(update={"newline": "\n"}))
+    for at, bit in inserts:
+        at %= len(text) + 1
+        text = text[:at] + bit + text[at:]
+    _check(text)
+    _check(text[: cut % (len(text) + 1)] + "\n//\n")
