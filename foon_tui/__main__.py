@@ -1,5 +1,3 @@
-import sys
+from .cli.dispatch import run
 
-from .cli.dispatch import main
-
-sys.exit(main())
+run()

@@ -247,6 +247,23 @@ class UniversalIndex:
         key = obj if isinstance(obj, tuple) else obj.key
         return self._look().refs.get(key, 0)
 
+    def distinct(self) -> tuple[int, int]:
+        """(distinct objects, distinct motion labels): what ``stats()`` counts, in one pass
+        over the units' cached keys when the lookups are not built (a merge never needs them)."""
+        if self._lookups is not None:
+            return len(self._lookups.objects), len(self._lookups.motions)
+        objects: set = set()
+        add = objects.add
+        motions = set()
+        for u in self._units.values():
+            for o in u.inputs:
+                add(o.key)
+            for o in u.outputs:
+                add(o.key)
+            if u.motion is not None:
+                motions.add(u.motion.label)
+        return len(objects), len(motions)
+
     def stats(self) -> Stats:
         return Stats(
             units=len(self._units),

@@ -87,14 +87,14 @@ def merge_paths(paths: Iterable[str | Path], *, skip_invalid: bool = False) -> M
 
     index, results, missing = load(paths, keep)
     read = sum(len(r.subgraph.units) for r in results)
-    st = index.stats()
+    objects, motions = index.distinct()
     stats = MergeStats(
         files=len(results),
         units_read=read,
         duplicates=read - len(index) - len(skipped),
         units=len(index),
-        objects=st.objects,
-        motions=st.motions,
+        objects=objects,
+        motions=motions,
         files_with_errors=len(errors),
         units_skipped=len(skipped),
     )

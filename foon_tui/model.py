@@ -16,7 +16,7 @@ Object keys are interned: equal objects share one key tuple.
 from __future__ import annotations
 
 from operator import attrgetter
-from typing import Literal
+from typing import ClassVar, Literal
 
 SCHEMA_VERSION = "1"
 
@@ -53,7 +53,7 @@ class Value:
 
     __slots__ = ()
     FIELDS: tuple[str, ...] = ()
-    DEFAULTS: dict = {}
+    DEFAULTS: ClassVar[dict] = {}
     _CACHES: tuple[str, ...] = ()
     _REPR_SKIP: frozenset[str] = frozenset({"raw"})
     _values = staticmethod(lambda self: ())
@@ -102,9 +102,9 @@ class Value:
         cls = type(self)
         new = _new(cls)
         update = update or {}
-        unknown = set(update) - set(cls.FIELDS)
-        if unknown:
-            raise ValueError(f"{cls.__name__} has no field {sorted(unknown)[0]!r}")
+        for name in update:
+            if name not in cls.DEFAULTS:
+                raise ValueError(f"{cls.__name__} has no field {name!r}")
         for f in cls.FIELDS:
             _set(new, f, update[f] if f in update else getattr(self, f))
         for c in cls._CACHES:
@@ -150,9 +150,9 @@ def _label(cls: str, label) -> str:
 class State(Value):
     """One state of an object, e.g. ``chopped``, ``in [bowl]``, ``contains {salt,pepper}``."""
 
-    __slots__ = ("label", "id", "related", "ingredients", "raw", "_key")
     FIELDS = ("label", "id", "related", "ingredients", "raw")
-    DEFAULTS = {"label": None, "id": None, "related": None, "ingredients": None, "raw": None}
+    __slots__ = (*FIELDS, "_key")
+    DEFAULTS: ClassVar[dict] = {"label": None, "id": None, "related": None, "ingredients": None, "raw": None}
     _CACHES = ("_key",)
 
     def __init__(self, label: str, id: int | None = None,
@@ -185,10 +185,9 @@ class State(Value):
 class ObjectNode(Value):
     """An object node: label, ordered states and, in the indexed dialect, its slot's flags."""
 
-    __slots__ = ("label", "id", "motion_flag", "category", "marked", "states", "raw",
-                 "_key", "_memo")
     FIELDS = ("label", "id", "motion_flag", "category", "marked", "states", "raw")
-    DEFAULTS = {"label": None, "id": None, "motion_flag": None, "category": None,
+    __slots__ = (*FIELDS, "_key", "_memo")
+    DEFAULTS: ClassVar[dict] = {"label": None, "id": None, "motion_flag": None, "category": None,
                 "marked": False, "states": (), "raw": None}
     _CACHES = ("_key", "_memo")
 
@@ -234,9 +233,9 @@ class ObjectNode(Value):
 class TimePoint(Value):
     """One end of a time span: known seconds, or unknown (``Assumed``), with its text."""
 
-    __slots__ = ("text", "seconds", "assumed")
     FIELDS = ("text", "seconds", "assumed")
-    DEFAULTS = {"text": None, "seconds": None, "assumed": False}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"text": None, "seconds": None, "assumed": False}
     _REPR_SKIP = frozenset()
 
     def __init__(self, text: str, seconds: float | None = None, assumed: bool = False) -> None:
@@ -251,9 +250,9 @@ class TimePoint(Value):
 
 @_value_class
 class TimeSpan(Value):
-    __slots__ = ("start", "end", "separator")
     FIELDS = ("start", "end", "separator")
-    DEFAULTS = {"start": None, "end": None, "separator": ","}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"start": None, "end": None, "separator": ","}
     _REPR_SKIP = frozenset()
 
     def __init__(self, start: TimePoint, end: TimePoint,
@@ -267,9 +266,9 @@ class TimeSpan(Value):
 class Motion(Value):
     """The motion node of a unit."""
 
-    __slots__ = ("label", "id", "composite", "spans", "time_form", "raw")
     FIELDS = ("label", "id", "composite", "spans", "time_form", "raw")
-    DEFAULTS = {"label": None, "id": None, "composite": False, "spans": (),
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"label": None, "id": None, "composite": False, "spans": (),
                 "time_form": "none", "raw": None}
 
     def __init__(self, label: str, id: int | None = None, composite: bool = False,
@@ -288,9 +287,9 @@ class Motion(Value):
 class Provenance(Value):
     """Where a unit was written: file, 1-based line of its first line, and video source."""
 
-    __slots__ = ("file", "line", "source")
     FIELDS = ("file", "line", "source")
-    DEFAULTS = {"file": None, "line": None, "source": None}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"file": None, "line": None, "source": None}
     _REPR_SKIP = frozenset()
 
     def __init__(self, file: str | None = None, line: int | None = None,
@@ -307,9 +306,9 @@ class Provenance(Value):
 class FunctionalUnit(Value):
     """Input objects -> one motion -> output objects."""
 
-    __slots__ = ("inputs", "motion", "outputs", "provenance", "_key")
     FIELDS = ("inputs", "motion", "outputs", "provenance")
-    DEFAULTS = {"inputs": (), "motion": None, "outputs": (), "provenance": ()}
+    __slots__ = (*FIELDS, "_key")
+    DEFAULTS: ClassVar[dict] = {"inputs": (), "motion": None, "outputs": (), "provenance": ()}
     _CACHES = ("_key",)
     _REPR_SKIP = frozenset()
 
@@ -339,9 +338,9 @@ class FunctionalUnit(Value):
 class Header(Value):
     """A ``#`` line, e.g. ``# Source:\\thttp://...``; ``key`` is set for ``# Key: value`` forms."""
 
-    __slots__ = ("text", "key", "value")
     FIELDS = ("text", "key", "value")
-    DEFAULTS = {"text": None, "key": None, "value": None}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"text": None, "key": None, "value": None}
     _REPR_SKIP = frozenset()
 
     def __init__(self, text: str, key: str | None = None, value: str | None = None) -> None:
@@ -354,11 +353,10 @@ class Header(Value):
 class Subgraph(Value):
     """A FOON file: its ``#`` lines, its units and enough layout to write it back byte for byte."""
 
-    __slots__ = ("dialect", "headers", "units", "layout", "newline", "final_newline",
-                 "provenance_comments")
     FIELDS = ("dialect", "headers", "units", "layout", "newline", "final_newline",
               "provenance_comments")
-    DEFAULTS = {"dialect": "indexed", "headers": (), "units": (), "layout": None,
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"dialect": "indexed", "headers": (), "units": (), "layout": None,
                 "newline": "\n", "final_newline": True, "provenance_comments": False}
     _REPR_SKIP = frozenset()
 
@@ -434,9 +432,9 @@ def _unit_token(layout: list[str], index: int) -> int | None:
 class KitchenItem(Value):
     """One entry of an object list such as ``kitchen.json`` or ``goal_nodes.json``."""
 
-    __slots__ = ("label", "states", "ingredients", "container")
     FIELDS = ("label", "states", "ingredients", "container")
-    DEFAULTS = {"label": None, "states": list, "ingredients": list, "container": None}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"label": None, "states": list, "ingredients": list, "container": None}
     _REPR_SKIP = frozenset()
 
     def __init__(self, label: str, states: list[str] | None = None,

@@ -16,7 +16,7 @@ never has to know a diagnostic: it only ever reads files that have none.
 from __future__ import annotations
 
 from .model import FunctionalUnit, ObjectNode, Provenance
-from .parse import _OBJECTS, _CACHE_LIMIT, ParseResult, _Parser, _split
+from .parse import _CACHE_LIMIT, _OBJECTS, ParseResult, _Parser, _split
 from .times import Reading
 
 # Object block text (without its leading "O") -> node, for blocks that read cleanly.
@@ -91,9 +91,11 @@ def _scan(p: _Parser, text: str) -> None:
                 raise _Unusual
             eol = body.find("\n", at + 1)
             motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
+            if not _node_head(motion_raw, "M"):
+                raise _Unusual
             p.motion = None
             p._motion_line(start + body.count("\n", 0, at), motion_raw)
-            if p.diags or not _node_head(motion_raw, "M"):
+            if p.diags:
                 raise _Unusual
             inputs = _objects(p, body[:at]) if at else ()
             outputs = _objects(p, body[eol:]) if eol >= 0 else ()

@@ -8,10 +8,13 @@ Each subcommand lives in ``foon_tui/cli/commands/<name>.py`` and exposes
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import os
 import sys
 
 from .. import __version__
+from ..errors import os_reason, paused_gc
 
 # Order is the order shown in ``foon --help``.
 COMMANDS = ("validate", "merge", "schema", "search", "compare", "export", "stats", "init", "tui")
@@ -60,6 +63,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+# Commands that run until the user quits keep the cyclic GC; the others make many
+# objects and no cycles worth collecting, so collection is off while they work.
+KEEP_GC = frozenset({"tui"})
+
+
+def _gc_for(command: str):
+    return contextlib.nullcontext() if command in KEEP_GC else paused_gc()
+
+
+def run() -> None:
+    """The ``foon`` program: :func:`main`, then a flushed early exit.
+
+    Tearing down what a command built (a universal FOON is a million objects) costs as
+    much as a search; a finished command flushes its output and leaves at once. The TUI
+    exits the ordinary way, so its libraries clean up.
+    """
+    argv = sys.argv[1:]
+    code = main(argv)
+    if any(a in KEEP_GC for a in argv):
+        sys.exit(code)
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:  # the reader went away: nothing left to tell it
+        pass
+    except OSError as exc:  # e.g. a full disk behind `foon merge ... > file`
+        print(f"foon: cannot write the output: {os_reason(exc)}", file=sys.stderr)
+        code = code or 2
+    os._exit(code)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -67,7 +101,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.func(args) or 0)
+        with _gc_for(args.command):
+            return int(args.func(args) or 0)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
@@ -76,4 +111,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

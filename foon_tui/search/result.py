@@ -7,7 +7,7 @@ Results are built as plain ``__slots__`` values (no pydantic on the search path)
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
 from ..errors import paused_gc
 from ..model import FunctionalUnit, Subgraph, Value, _set, _value_class
@@ -20,9 +20,9 @@ _missing = object()
 class Obj(Value):
     """An object as search sees it: plain states only, ingredients, container."""
 
-    __slots__ = ("label", "states", "ingredients", "container")
     FIELDS = ("label", "states", "ingredients", "container")
-    DEFAULTS = {"label": None, "states": list, "ingredients": list, "container": None}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"label": None, "states": list, "ingredients": list, "container": None}
     _REPR_SKIP = frozenset()
 
     def __init__(self, label: str, states: list[str] | None = None,
@@ -67,9 +67,9 @@ class Source(Value):
     no executable order here (e.g. a unit that consumes its own output).
     """
 
-    __slots__ = ("file", "line", "video", "unmet")
     FIELDS = ("file", "line", "video", "unmet")
-    DEFAULTS = {"file": None, "line": None, "video": None, "unmet": list}
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"file": None, "line": None, "video": None, "unmet": list}
     _REPR_SKIP = frozenset()
 
     def __init__(self, file: str | None = None, line: int | None = None,
@@ -181,9 +181,9 @@ class Step(Value):
     ``success_rate`` comes from the motion table; None when unknown.
     """
 
-    __slots__ = ("motion", "success_rate", "inputs", "outputs", "source")
     FIELDS = ("motion", "success_rate", "inputs", "outputs", "source")
-    DEFAULTS = {"motion": None, "success_rate": None, "inputs": list, "outputs": list,
+    __slots__ = FIELDS
+    DEFAULTS: ClassVar[dict] = {"motion": None, "success_rate": None, "inputs": list, "outputs": list,
                 "source": None}
     _REPR_SKIP = frozenset()
 

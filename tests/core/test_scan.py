@@ -77,6 +77,7 @@ def test_unusual_files_go_to_the_full_parser():
         "//\nO1\tegg\nM2\tcrack\t0:01\t0:04\n//\n",  # no motion flag: FOON104
         "//\nO\tegg\nM\tcrack\n//\n//\n",  # an empty unit
         "//\nO\tegg\nM\tcrack\n",  # no closing //
+        "//\nO0\tegg\t0\nMO0\tcrack\nO0\tegg\t0\n//\n",  # bad motion id: FOON103
     ]:
         assert _check(text) is None, text
 
