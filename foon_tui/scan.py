@@ -16,7 +16,7 @@ never has to know a diagnostic: it only ever reads files that have none.
 from __future__ import annotations
 
 from .model import FunctionalUnit, ObjectNode, Provenance
-from .parse import _CACHE_LIMIT, _OBJECTS, ParseResult, _Parser, _split
+from .parse import _CACHE_LIMIT, _OBJECTS, ParseResult, _good_id, _Parser, _split
 from .times import Reading
 
 # Object block text (without its leading "O") -> node, for blocks that read cleanly.
@@ -29,7 +29,7 @@ class _Unusual(Exception):
 
 def _node_head(line: str, kind: str) -> bool:
     head = line.split("\t", 1)[0]
-    return head[:1] == kind and (len(head) == 1 or head[1:].isdigit())
+    return head[:1] == kind and _good_id(head)
 
 
 def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | None:

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from foon_tui import parse, scan
 from foon_tui.files import expand_paths
 from foon_tui.merge import merge_paths, merged_subgraph
+from foon_tui.names import UnsafeText
 from foon_tui.write import write_text
 from tests.core.test_properties import FOON_BITS, SETTINGS, subgraphs
 
@@ -25,7 +26,14 @@ def _same(a: parse.ParseResult, b: parse.ParseResult) -> None:
     assert b.unit_spans == a.unit_spans
     assert b.text_lines == a.text_lines
     assert b.lines == a.lines
-    assert write_text(b.subgraph) == write_text(a.subgraph)
+    assert _written(b.subgraph) == _written(a.subgraph)
+
+
+def _written(sub) -> str:
+    try:
+        return write_text(sub)
+    except UnsafeText as exc:  # text that cannot be written safely is refused alike
+        return f"refused: {exc}"
 
 
 def _check(text: str) -> parse.ParseResult | None:
