@@ -342,6 +342,22 @@ class Session:
         return check_draft(doc.subgraph, doc.display, draft, index, self.allocator(doc),
                            self.context, reading=reading_of(doc.result), insert_at=insert_at)
 
+    def set_times(self, doc: Document, index: int, start: str | None = None,
+                  end: str | None = None) -> DraftCheck:
+        """Set unit ``index``'s motion start and/or end (segmentation marks other units than
+        the one in the editor): checked as the editor checks, stored when error-free."""
+        from .editing import draft_from_unit
+
+        draft = draft_from_unit(doc.units[index])
+        if start is not None:
+            draft.start = start
+        if end is not None:
+            draft.end = end
+        check = self.check(doc, draft, index)
+        if check.unit is not None and not check.errors:
+            doc.replace_unit(index, check.unit)
+        return check
+
     def file_diagnostics(self, doc: Document) -> tuple[ParseResult, list[Diagnostic]]:
         """The current contents of ``doc`` as ``foon validate`` would check them."""
         from ..validate import validate

@@ -8,7 +8,6 @@ from pathlib import Path
 import pytest
 from tests.helpers.binaries import make_clip, require_binary
 
-from foon_tui.annotate.editing import draft_from_unit
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import init_workspace, open_workspace
 from foon_tui.parse import read_file
@@ -63,12 +62,12 @@ async def test_three_units_marked_while_playing_have_contiguous_spans(tmp_path: 
         await controller.stop()
     assert [b.current for b in boundaries] == [0, 1, 2, 3]
     assert boundaries[-1].changes[-1].new  # a fourth unit, to be filled in afterwards
-    for i in range(3):  # the three existing units get their spans through the editor
-        draft = draft_from_unit(doc.units[i])
-        draft.start, draft.end = seg.spans[i]
-        check = session.check(doc, draft, i)
+    for i in range(3):  # the three existing units get their spans, checked as in the editor
+        check = session.set_times(doc, i, *seg.spans[i])
         assert not check.errors, check.errors
-        doc.replace_unit(i, check.unit)
+    # A span the validator refuses is not stored: the end before the start (FOON402).
+    assert session.set_times(doc, 0, "0:09", "0:01").errors
+    assert doc.units[0].motion.spans[0].start.text == seg.spans[0][0]
     session.save(doc)
 
     saved = read_file(path).subgraph.units
