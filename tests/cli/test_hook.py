@@ -268,3 +268,47 @@ def test_pre_commit_try_repo_passes_on_the_good_file(project, hook_repo):
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert "Passed" in out
+
+
+# --- the README's forms --------------------------------------------------------------
+
+def _readme_hook_blocks() -> list[str]:
+    readme = (REPO / "README.md").read_text()
+    section = readme[readme.index("## pre-commit"):readme.index("## Python API")]
+    return re.findall(r"```yaml\n(.*?)```", section, re.S)
+
+
+def test_readme_shows_a_local_form_and_a_published_one():
+    repos = [yaml.safe_load(b)["repos"][0] for b in _readme_hook_blocks()]
+    kinds = [r["repo"] for r in repos]
+    assert "local" in kinds and any(k.startswith("https://") for k in kinds), kinds
+    assert "https://github.com/foon-tui/foon-tui" not in kinds  # does not exist
+    (local,) = [r for r in repos if r["repo"] == "local"]
+    (h,) = local["hooks"]
+    assert h["files"] == paths.hook_files_pattern() and h["entry"] == hook()["entry"]
+    assert h["types"] == hook()["types"]
+
+
+@pytest.mark.slow
+def test_readme_repo_local_form_runs_and_fails_on_broken_files(tmp_path):
+    (local,) = [b for b in _readme_hook_blocks() if "repo: local" in b]
+    _need("git", shutil.which("git") is not None)
+    work = tmp_path / "dataset"
+    (work / "recipes").mkdir(parents=True)
+    (work / ".pre-commit-config.yaml").write_text(local)
+    (work / "broken.txt").write_text(BAD)
+    (work / "recipes" / "x.txt").write_text(GOOD)
+    (work / "recipes" / "motion.txt").write_text("pour\t0.9\n")
+    # language: system runs the `python` on PATH: this interpreter, with this checkout.
+    env = dict(os.environ, **GIT_ENV, PRE_COMMIT_HOME=str(tmp_path / "home"),
+               PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
+               PYTHONPATH=os.pathsep.join(filter(None, [str(REPO),
+                                                        os.environ.get("PYTHONPATH")])))
+    _git(work, "init", "-q", env=env)
+    _git(work, "add", "-A", env=env)
+    proc = subprocess.run([*_pre_commit(), "run", "--all-files"], cwd=work, env=env,
+                          capture_output=True, text=True, timeout=600, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 1 and "Failed" in out, out
+    assert "broken.txt:3:14: FOON402" in out and "recipes/x.txt" not in out
+    assert "Found 1 problem (1 error, 0 warnings) in 1 of 2 files." in out
