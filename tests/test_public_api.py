@@ -27,12 +27,14 @@ def test_readme_imports_work(module, name):
     assert hasattr(importlib.import_module(module), name), f"from {module} import {name}"
 
 
-def test_console_script_is_the_cli_main():
+def test_console_script_and_cli_main_resolve():
     script = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["scripts"]["foon"]
     module, _, attr = script.partition(":")
-    from foon_tui.cli.dispatch import main
+    assert module == "foon_tui.cli" and callable(getattr(importlib.import_module(module), attr))
+    from foon_tui.cli import main
+    from foon_tui.cli.dispatch import main as dispatch_main
 
-    assert getattr(importlib.import_module(module), attr) is main
+    assert main is dispatch_main  # `foon_tui.cli:main`, as scripts of earlier installs name it
 
 
 @pytest.mark.parametrize("entry", ["foon_tui.hook", "foon_tui.cli.hook"])
