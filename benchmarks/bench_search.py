@@ -32,7 +32,8 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
 from foon_tui.files import load
-from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, prepare_kitchen, search
+from foon_tui.search import PAPER_ALGORITHMS as ALGORITHMS  # optimal: bench_optimal.py
+from foon_tui.search import Kitchen, PreparedFoon, prepare_kitchen, search
 from foon_tui.search.identity import Identity
 from foon_tui.tables import (
     load_motion_rates,

@@ -35,7 +35,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from .algorithms import strong_components
-from .closure import Subgraph, backward, closure
+from .closure import Subgraph, backward, closure, within_size
 from .executable import run_order, tree_within
 from .heuristic import cheapest, tree_of
 from .prepared import Kitchen, PreparedFoon
@@ -312,6 +312,15 @@ def optimal_trees(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
     first = tree_within(tree_of(goal, via, k, queued) or (), goal, k, queued, makes)
     first_seconds = time.perf_counter() - started
     sub = backward(p, goal, k, queued, cl.runnable)
+    if objective != "success" and alternatives == 1 and first is not None:
+        # Only units that fit in a tree no larger than the instant one (for units and
+        # lex, whose first concern is the unit count; not for the k-th best trees).
+        from .algorithms import depth_bounds
+
+        need = p.kitchen_cache(kitchen, ("bounds", utensils),
+                               lambda: depth_bounds(p, k, queued))[1]
+        sub = backward(p, goal, k, queued,
+                       within_size(p, sub, goal, k, queued, need, len(first)))
     if objective == "units":
         def cost(u: int) -> float:
             return 1.0

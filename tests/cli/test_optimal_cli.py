@@ -117,3 +117,24 @@ def test_only_optimal_imports_the_solver(foon_dir):
     assert "highspy" not in _modules_after([*compare, "--algorithm", "bfs", "ids"], foon_dir)
     # ... and the check can fail: optimal does import it.
     assert "highspy" in _modules_after([*base, "--algorithm", "optimal"], foon_dir)
+
+
+def test_out_of_time_says_best_found(foon_dir, capsys):
+    code, out, _ = run(capsys, foon_dir, *SOUP, "--algorithm", "optimal", "--time-limit", "1e-9")
+    assert code == 0 and "proof: best found, gap unknown" in out
+
+
+def test_compare_on_the_universal_foon_totals_and_marks(universal_dir, capsys):
+    code = main(["compare", "--foon", str(universal_dir / "FOON.txt"), "--goals",
+                 str(universal_dir / "goal_nodes.json"), "--format", "json"])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 1  # some goals are not found
+    totals = data["totals"]
+    assert {a: t["units"] for a, t in totals.items()} == {
+        "bfs": 536, "ids": 495, "gbfs-success": 535, "gbfs-inputs": 501, "optimal": 433}
+    assert all(t["goals"] == 23 for t in totals.values())
+    assert {a: t["not_executable"] for a, t in totals.items()} == {
+        "bfs": 0, "ids": 0, "gbfs-success": 8, "gbfs-inputs": 1, "optimal": 0}
+    whipped = next(g for g in data["goals"] if g["name"] == "whipped cream")
+    assert not whipped["makeable"] and whipped["results"]["bfs"]["found"]
+    assert not whipped["results"]["bfs"]["executable"]
