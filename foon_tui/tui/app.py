@@ -44,7 +44,9 @@ from .messages import DraftChanged, EditUnit, SearchRequested, ShowProvenance, U
 from .screens.dialogs import conflict_dialog, quit_dialog, restore_dialog
 from .screens.files import NEW, FilePickerScreen, NewFileScreen
 from .screens.help import HelpScreen
+from .screens.trust import ask_trust
 from ..annotate.session import SaveReport, Session
+from ..annotate.trust import resolve as resolve_trust
 from ..times import infer_format
 from .widgets.editor.completion import SuggestionList
 from .widgets.editor.unit_editor import UnitEditor, update_if_changed
@@ -108,6 +110,7 @@ class FoonApp(VideoActions, App):
         self.video_enabled = video
         self.video_headless = video_headless  # mpv without a window or sound (tests)
         self.session = Session(workspace)
+        self.trust = resolve_trust(workspace)  # what mpv may run: never foon.toml's program
         self.journal = Journal(workspace.journal_dir, workspace.root) if journal else None
         self.doc: Document | None = None
         self.cursor_blink_enabled = cursor_blink
@@ -140,7 +143,8 @@ class FoonApp(VideoActions, App):
                         yield VideoPane(ws.config.video, root=ws.root,
                                         video_dirs=ws.video_dirs(), log_dirs=ws.log_dirs(),
                                         target=EditorTarget(self),
-                                        headless=self.video_headless)
+                                        headless=self.video_headless,
+                                        launch=self.trust.launch)
             with Vertical(id="side"):
                 yield UniversalPane(id="universal")
                 yield SearchPane(id="search")
@@ -179,6 +183,7 @@ class FoonApp(VideoActions, App):
             self.set_interval(self.watch_interval, self._check_disk)
         self.timings["mounted"] = time.perf_counter()
         self.call_after_refresh(self._painted)
+        ask_trust(self)
         self.load_workspace()
 
     def _painted(self) -> None:

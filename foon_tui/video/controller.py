@@ -54,6 +54,7 @@ from .locate import (  # re-exported: the video pane imports them from here
     list_videos,
     source_candidates,
 )
+from ..annotate.trust import PlayerLaunch
 from .marking import MarkRefused
 from .shuttle import Key, ShuttleState, press
 
@@ -120,8 +121,12 @@ class VideoController:
         time_rate: float = TIME_UPDATES_PER_SECOND,
         backoff_max: float = 1.0,
         restart_delay: float = 0.3,
+        launch: PlayerLaunch | None = None,
     ) -> None:
         self.settings = settings or VideoSection()
+        # The program and options, checked by annotate.trust; never settings.mpv/mpv_args,
+        # which come from the workspace's foon.toml.
+        self.launch = launch or PlayerLaunch()
         self.root = root or Path.cwd()
         self.headless = headless
         self.on_change = on_change
@@ -186,7 +191,7 @@ class VideoController:
         """Say now (without starting anything) if mpv is missing; used before a video is known."""
         if not self._started and not self.attached and self._state.status == "off":
             try:
-                find_mpv(self.settings.mpv)
+                find_mpv(self.launch.binary)
             except MpvNotInstalled as exc:
                 self._set(status="not-installed", message=self._missing_message(exc))
         return self._state
@@ -278,7 +283,7 @@ class VideoController:
     async def _launch(self) -> None:
         self._set(status="starting", message="starting mpv…", attached=False)
         try:
-            find_mpv(self.settings.mpv)
+            find_mpv(self.launch.binary)
         except MpvNotInstalled as exc:
             self._set(status="not-installed", message=self._missing_message(exc))
             self._started = False  # the next key looks again: it may be installed by then
@@ -294,10 +299,10 @@ class VideoController:
     async def _spawn(self) -> bool:
         assert self._socket is not None
         process = MpvProcess(
-            mpv=self.settings.mpv,
+            mpv=self.launch.binary,
             socket_path=self._socket,
             headless=self.headless,
-            extra_args=self.settings.mpv_args,
+            extra_args=self.launch.args,
             lifeline=True,  # mpv goes when the TUI goes, however it ends
         )
         try:
@@ -336,6 +341,14 @@ class VideoController:
             async with self._lock:
                 if process is self.process:
                     await self._respawn()
+
+    async def relaunch(self, launch: PlayerLaunch) -> None:
+        """Use ``launch`` from now on; an mpv of ours that runs is started again with it."""
+        self.launch = launch
+        if self.attached or self.process is None or not self.process.running:
+            return
+        async with self._lock:
+            await self._respawn()
 
     async def _respawn(self) -> bool:
         old, self.process = self.process, None

@@ -24,6 +24,7 @@ from textual.widgets import Input, Static
 
 from foon_tui.tui.keymap import bindings
 from foon_tui.video.marking import MarkRefused
+from foon_tui.annotate.trust import PlayerLaunch
 from foon_tui.video.mpv.process import MpvProcess, make_private_dir
 from foon_tui.times import Reading, TimeFormat
 from foon_tui.annotate.config import VideoSection
@@ -69,9 +70,10 @@ class Host(VideoActions, App):
 
     def __init__(self, settings: VideoSection, root: Path, *, video: Path | None = None,
                  fmt: TimeFormat = TimeFormat.MSS, sources: tuple[str, ...] = (),
-                 early: bool = False) -> None:
+                 early: bool = False, launch: PlayerLaunch | None = None) -> None:
         super().__init__()
         self.early = early
+        self.launch = launch
         self.settings = settings
         self.root = root
         self.video = video
@@ -82,7 +84,8 @@ class Host(VideoActions, App):
         yield Input(id="start", placeholder="start")
         yield Input(id="end", placeholder="end")
         pane = VideoPane(self.settings, root=self.root, target=self.target, headless=True,
-                         poll_interval=0.1, video_dirs=[self.root / "videos"])
+                         poll_interval=0.1, video_dirs=[self.root / "videos"],
+                         launch=self.launch)
         if self.early:  # the video chosen before the pane is mounted
             pane.show_for(self.root / "subgraphs" / "a.txt", self.sources)
         yield pane
@@ -371,8 +374,8 @@ async def test_mpv_stops_with_the_app(workspace: Path) -> None:
 async def test_without_mpv_the_pane_says_how_to_install_it(tmp_path: Path) -> None:
     (tmp_path / "videos").mkdir()
     (tmp_path / "videos" / "clip.mp4").write_bytes(b"")  # never played: no mpv
-    app = Host(VideoSection(mpv="definitely-not-an-mpv-binary"), tmp_path,
-               sources=("videos/clip.mp4",))
+    app = Host(VideoSection(), tmp_path, sources=("videos/clip.mp4",),
+               launch=PlayerLaunch("definitely-not-an-mpv-binary"))
     async with app.run_test(size=(100, 24)) as pilot:
         pane = app.query_one(VideoPane)
         await until(pilot, lambda: pane.state.status == "not-installed", "the verdict")
@@ -433,7 +436,7 @@ def test_video_settings() -> None:
 
 
 async def test_pane_commands_are_checked() -> None:
-    app = Host(VideoSection(mpv="definitely-not-an-mpv-binary"), Path.cwd())
+    app = Host(VideoSection(), Path.cwd(), launch=PlayerLaunch("definitely-not-an-mpv-binary"))
     async with app.run_test() as pilot:
         with pytest.raises(ValueError, match="unknown video command"):
             app.action_video("explode")

@@ -89,7 +89,8 @@ def test_overlong_socket_path_is_refused() -> None:
 def test_mpv_args() -> None:
     windowed = mpv_args(Path("/run/s.sock"), file="-odd name.mp4")
     assert windowed[0] == "--input-ipc-server=/run/s.sock"
-    assert {"--idle=yes", "--pause", "--force-window=yes", "--input-terminal=no"} <= set(windowed)
+    assert {"--idle=yes", "--pause", "--force-window=yes", "--input-terminal=no",
+            "--ytdl=no"} <= set(windowed)
     assert windowed[-2:] == ["--", "-odd name.mp4"]
     headless = mpv_args(Path("/run/s.sock"), headless=True, extra_args=["--mute=yes"])
     assert {"--vo=null", "--ao=null", "--idle=yes", "--pause"} <= set(headless)

@@ -27,9 +27,10 @@ MAX_SOCKET_PATH = 103 if sys.platform == "darwin" or "bsd" in sys.platform else 
 class MpvNotInstalled(RuntimeError):
     """mpv is not on PATH (or the given binary does not exist)."""
 
-    def __init__(self, name: str = "mpv") -> None:
+    def __init__(self, name: str = "mpv", reason: str | None = None) -> None:
         self.name = name
-        super().__init__(f"mpv was not found (looked for {name!r} on PATH). {INSTALL_HINT}")
+        super().__init__(f"mpv {name!r}: {reason}" if reason else
+                         f"mpv was not found (looked for {name!r} on PATH). {INSTALL_HINT}")
 
 
 class MpvStartError(RuntimeError):
@@ -39,6 +40,10 @@ class MpvStartError(RuntimeError):
 def find_mpv(binary: str | os.PathLike[str] | None = None) -> str:
     """Absolute path of the mpv executable, or MpvNotInstalled with install advice."""
     name = os.fspath(binary) if binary else "mpv"
+    if os.sep in name and not os.path.isabs(name):
+        # 'tools/mpv' would be whatever the current folder (a workspace) holds there.
+        raise MpvNotInstalled(name, "a relative path is never run; give an absolute path "
+                              "or a name on PATH")
     found = shutil.which(name)
     if not found:
         raise MpvNotInstalled(name)
@@ -156,6 +161,9 @@ def mpv_args(
         "--msg-level=all=warn",
         # At the end stay paused on the last frame instead of unloading the file.
         "--keep-open=yes",
+        # A workspace's video is a local file; a playlist in it naming a URL must not make
+        # mpv run yt-dlp. The user's own config.toml may turn it back on.
+        "--ytdl=no",
     ]
     if idle:
         args.append("--idle=yes")

@@ -28,6 +28,7 @@ from textual.widget import Widget
 from textual.widgets import Static
 
 from ....annotate.config import VideoSection
+from ....annotate.trust import PlayerLaunch
 from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
 from ....video.timelog import TimelogError, append_mark, marks_path_for
 from ....times import Reading, TimeFormat, format_clock
@@ -151,6 +152,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         poll_interval: float = 0.5,
         id: str | None = "video",
         classes: str | None = None,
+        launch: PlayerLaunch | None = None,
     ) -> None:
         super().__init__(id=id, classes=classes)
         self.settings = settings or VideoSection()
@@ -163,7 +165,8 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self.autostart = self.settings.mpv_socket is not None if autostart is None else autostart
         self.poll_interval = poll_interval
         self.controller = VideoController(
-            self.settings, root=self.root, headless=headless, on_change=self._state_changed
+            self.settings, root=self.root, headless=headless, on_change=self._state_changed,
+            launch=launch,
         )
         self.state = self.controller.state
         self.video: Path | None = None
