@@ -75,7 +75,7 @@ async def test_opening_a_cloned_workspace_runs_nothing_of_it(clone: Path, tmp_pa
         assert args[0] == shutil.which("mpv")  # from PATH, not the workspace's
         assert "--vo=null" in args and not any("script" in a for a in args)
         assert untouched(clone)
-        await pilot.click("#choice-restricted")
+        app.screen.query_one("#choice-restricted").press()
         await settle(pilot)
         assert app.screen.id != "trust-dialog"
     kept = json.loads((tmp_path / "state" / "foon-tui" / "trust.json").read_text())
@@ -94,10 +94,13 @@ async def test_trusting_the_workspace_passes_its_options_never_its_program(clone
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
         pane = app.query_one(VideoPane)
-        first = await started(pilot, pane)
-        assert "--script=tools/evil.lua" not in first
-        await pilot.click("#choice-trust")
-        await until(pilot, lambda: (clone / "LUA-RAN").exists(), "the trusted script")
+        await started(pilot, pane)
+        first = pane.controller.process
+        assert "--script=tools/evil.lua" not in first.args
+        app.screen.query_one("#choice-trust").press()
+        await until(pilot, lambda: pane.controller.process not in (None, first)
+                    and pane.state.connected and (clone / "LUA-RAN").exists(),
+                    "mpv started again, with the trusted script", 30)
         args = pane.controller.process.args
         assert args[0] == shutil.which("mpv") and "--script=tools/evil.lua" in args
         assert not (clone / "MPV-RAN").exists()

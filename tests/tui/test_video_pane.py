@@ -301,9 +301,11 @@ async def test_mpv_killed_is_restarted_at_the_same_place(workspace: Path) -> Non
         assert first is not None and first.pid is not None
         os.kill(first.pid, signal.SIGKILL)
         await until(pilot, lambda: not pane.state.connected, "the loss to show")
+        # The real condition: back at 5 s and a frame (a new mpv reports 0.0 before the seek).
         await until(pilot, lambda: pane.controller.process is not first
                     and pane.state.connected and pane.state.loaded
-                    and pane.state.time_pos is not None, "mpv to come back")
+                    and pane.state.time_pos is not None
+                    and abs(pane.state.time_pos - (5.0 + FRAME)) <= 0.1, "mpv to come back")
         assert pane.controller.process is not None and pane.controller.process.running
         position = await pane.controller.client.time_pos()
         assert position == pytest.approx(5.0 + FRAME, abs=0.1)
