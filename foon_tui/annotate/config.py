@@ -156,12 +156,12 @@ class VideoSection(_Section):
         description="Attach to an mpv you started with 'mpv --input-ipc-server=PATH' "
         "instead of starting one. Empty: start mpv on a socket in a private (0700) folder.")
     mpv: Annotated[str, BeforeValidator(lambda v: _empty_is_none(v) or "mpv")] = Field(
-        "mpv", title="the mpv program (ignored in a workspace)",
+        "mpv", title="ignored here: see \"Workspace trust\"",
         description="The mpv program is never taken from a workspace: this key is ignored "
         "(with a notice); mpv comes from PATH or from ~/.config/foon-tui/config.toml "
         "([video] mpv).")
     mpv_args: ArgList = Field(
-        default_factory=list, title="extra mpv options",
+        default_factory=list, title="extra mpv options: an allow-list, or trust",
         description='Extra options for mpv, e.g. ["--vo=null"] or "--mute=yes". Options that '
         "could run code, load other config or write files (--script, --input-conf, "
         "--profile…) are left out until you trust the workspace in the app (see the README).")
