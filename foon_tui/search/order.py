@@ -16,6 +16,18 @@ import heapq
 from collections.abc import Callable, Sequence
 
 
+def _runnable_prefix(units: Sequence[int], kitchen: frozenset[int],
+                     inputs: Callable[[int], tuple[int, ...]],
+                     outputs: Callable[[int], tuple[int, ...]], made: set[int]) -> int:
+    """How many of ``units`` run in the order given; their outputs go into ``made``.
+    Most trees, or a long prefix of them, already run in this order."""
+    for start, u in enumerate(units):
+        if any(o not in kitchen and o not in made for o in inputs(u)):
+            return start
+        made.update(outputs(u))
+    return len(units)
+
+
 def execution_order(
     units: Sequence[int],
     kitchen: frozenset[int],
@@ -24,16 +36,7 @@ def execution_order(
 ) -> list[tuple[int, tuple[int, ...]]]:
     """``units`` leaves first; returns (unit, inputs not yet available) in run order."""
     made: set[int] = set()
-    start = 0
-    for u in units:  # most trees, or a long prefix of them, already run in this order
-        for o in inputs(u):
-            if o not in kitchen and o not in made:
-                break
-        else:
-            made.update(outputs(u))
-            start += 1
-            continue
-        break
+    start = _runnable_prefix(units, kitchen, inputs, outputs, made)
     out: list[tuple[int, tuple[int, ...]]] = [(u, ()) for u in units[:start]]
     if start == len(units):
         return out

@@ -209,48 +209,37 @@ def dialect_of(results) -> str:
     return dialects.pop() if len(dialects) == 1 else "unindexed"
 
 
-def run(args: argparse.Namespace) -> int:
+def _usage_problem(args: argparse.Namespace) -> str | None:
+    """What is wrong with the options, as the line to print (exit 2), else None."""
     problem = goal_usage_error(args, "search", required=True)
     if problem:
-        print(problem, file=sys.stderr)
-        return 2
+        return problem
     problem = option_errors(args)
     if problem is None and args.alternatives and args.format not in ("text", "json"):
         problem = "--alternatives gives several trees: use --format text or json"
     if problem is None and args.output and args.format not in TREE_EXPORTS:
         problem = f"-o goes with --format {'/'.join(TREE_EXPORTS)}"
-    if problem:
-        print(f"foon search: {problem}", file=sys.stderr)
-        return 2
-    from ...search import Kitchen, alternatives, search, suggest_items
-    from ...search.goals import GoalError
-    from ...tables import TableError
+    return f"foon search: {problem}" if problem else None
 
-    try:
-        prepared, tables, results = load_inputs(args)
-        goal = goal_from_args(args, prepared)
-    except (InputError, GoalError, TableError) as exc:
-        print(f"foon search: {exc}" if isinstance(exc, GoalError) else str(exc),
-              file=sys.stderr)
-        return 2
+
+def _find(args: argparse.Namespace, prepared, goal, tables) -> list:
+    """The tree (or trees, with --alternatives; the missing items, with --suggest-items)."""
+    from ...search import Kitchen, alternatives, search, suggest_items
+
     kitchen = Kitchen(tables.kitchen)
     objective = args.objective or "units"
     if args.suggest_items:
-        found = [suggest_items(prepared, goal, kitchen, tables.utensils, tables.rates,
-                               time_limit=args.time_limit)]
-    elif args.alternatives:
-        found = alternatives(prepared, goal, kitchen, tables.utensils, tables.rates,
-                             args.alternatives, objective=objective, time_limit=args.time_limit)
-    else:
-        found = [search(prepared, goal, kitchen, tables.utensils, tables.rates, args.algorithm,
-                        objective=objective, time_limit=args.time_limit,
-                        inputs_count=args.inputs_count or "ingredients")]
-    files = [f"foon: {', '.join(args.foon)}", *tables.paths.describe()]
-    if args.format in TREE_EXPORTS:
-        from .export import export_tree
+        return [suggest_items(prepared, goal, kitchen, tables.utensils, tables.rates,
+                              time_limit=args.time_limit)]
+    if args.alternatives:
+        return alternatives(prepared, goal, kitchen, tables.utensils, tables.rates,
+                            args.alternatives, objective=objective, time_limit=args.time_limit)
+    return [search(prepared, goal, kitchen, tables.utensils, tables.rates, args.algorithm,
+                   objective=objective, time_limit=args.time_limit,
+                   inputs_count=args.inputs_count or "ingredients")]
 
-        return (export_tree(found[0], prepared, goal, tables, args)
-                or (0 if found[0].found else 1))
+
+def _print(found: list, files: list[str], results, args: argparse.Namespace) -> None:
     if args.format == "json":
         for line in files:
             print(line, file=sys.stderr)
@@ -274,4 +263,28 @@ def run(args: argparse.Namespace) -> int:
                 print_rich(result, files if last else ())
             else:
                 sys.stdout.write(to_text(result, files if last else ()))
+
+
+def run(args: argparse.Namespace) -> int:
+    problem = _usage_problem(args)
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
+    from ...search.goals import GoalError
+    from ...tables import TableError
+
+    try:
+        prepared, tables, results = load_inputs(args)
+        goal = goal_from_args(args, prepared)
+    except (InputError, GoalError, TableError) as exc:
+        print(f"foon search: {exc}" if isinstance(exc, GoalError) else str(exc),
+              file=sys.stderr)
+        return 2
+    found = _find(args, prepared, goal, tables)
+    if args.format in TREE_EXPORTS:
+        from .export import export_tree
+
+        return (export_tree(found[0], prepared, goal, tables, args)
+                or (0 if found[0].found else 1))
+    _print(found, [f"foon: {', '.join(args.foon)}", *tables.paths.describe()], results, args)
     return 0 if found[0].found else 1

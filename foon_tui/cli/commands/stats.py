@@ -159,82 +159,93 @@ def _shortener(files: list[str]):
     return short
 
 
-def print_text(data: dict) -> None:
-    from rich.bar import Bar
-    from rich.console import Console
+def _table(title: str, *columns: str):
     from rich.table import Table
     from rich.text import Text
 
-    console = Console(highlight=False, width=None if sys.stdout.isatty() else 110)
+    t = Table(title=Text(title, style="bold"), title_justify="left", box=None, pad_edge=False)
+    for n, c in enumerate(columns):
+        if n == 0:
+            t.add_column(c, max_width=56, overflow="fold")
+        else:
+            t.add_column(c, justify="right", no_wrap=True)
+    return t
 
-    def table(title: str, *columns: str) -> Table:
-        t = Table(title=Text(title, style="bold"), title_justify="left", box=None,
-                  pad_edge=False)
-        for n, c in enumerate(columns):
-            if n == 0:
-                t.add_column(c, max_width=56, overflow="fold")
-            else:
-                t.add_column(c, justify="right", no_wrap=True)
-        return t
 
-    def cell(x) -> Text:  # labels are user text: never markup
-        return Text("" if x is None else str(x))
+def _cell(x):  # labels are user text: never markup
+    from rich.text import Text
 
-    short = _shortener([f["file"] for f in data["files"]])
+    return Text("" if x is None else str(x))
 
-    c = data["counts"]
-    t = table("Counts", "what", "number")
-    for k, v in c.items():
-        t.add_row(cell(k.replace("_", " ")), cell(v))
+
+def _bar_table(title: str, columns: tuple[str, str], rows: list[tuple[str, str, float]],
+               top: float, width: int):
+    """A table of label, value and a bar of the value against ``top``."""
+    from rich.bar import Bar
+
+    t = _table(title, *columns, "")
+    t.columns[2].justify = "left"
+    for label, shown, value in rows:
+        t.add_row(_cell(label), _cell(shown), Bar(top, 0, value, width=width))
+    return t
+
+
+def _print_counts(console, data: dict, short) -> None:
+    t = _table("Counts", "what", "number")
+    for k, v in data["counts"].items():
+        t.add_row(_cell(k.replace("_", " ")), _cell(v))
     console.print(t)
     console.print()
-    t = table("Per file", "file", "units", "only here", "shared", "errors")
+    t = _table("Per file", "file", "units", "only here", "shared", "errors")
     for f in data["files"]:
-        t.add_row(cell(short(f["file"])), cell(f["units"]), cell(f["only_here"]), cell(f["shared"]),
-                  cell(f["errors"]))
+        t.add_row(_cell(short(f["file"])), _cell(f["units"]), _cell(f["only_here"]),
+                  _cell(f["shared"]), _cell(f["errors"]))
     console.print(t)
     for kind, entries in data["frequencies"].items():
         console.print()
         top = max((e["count"] for e in entries), default=1)
         what = "units" if kind == "motions" else "occurrences"
-        t = table(f"Top {kind} ({what})", kind[:-1], "count", "")
-        t.columns[2].justify = "left"
-        for e in entries:
-            t.add_row(cell(e["label"]), cell(e["count"]), Bar(top, 0, e["count"], width=40))
-        console.print(t)
-    cov = data["coverage"]
+        rows = [(e["label"], e["count"], e["count"]) for e in entries]
+        console.print(_bar_table(f"Top {kind} ({what})", (kind[:-1], "count"), rows, top, 40))
+
+
+def _print_coverage(console, cov: dict, short) -> None:
     for scope, key in (("files", "file"), ("videos", "video")):
         console.print()
-        t = table(f"Time coverage per {key} (gaps over {cov['gap_seconds']:g} s)", key,
-                  "annotated", "span", "untimed", "gaps", "longest gap", "overlaps")
+        t = _table(f"Time coverage per {key} (gaps over {cov['gap_seconds']:g} s)", key,
+                   "annotated", "span", "untimed", "gaps", "longest gap", "overlaps")
         for v in cov[scope]:
             longest = max(v["gaps"], key=lambda g: g["seconds"], default=None)
-            t.add_row(cell(short(v[key]) if key == "file" else v[key]),
-                      cell(f"{v['annotated_seconds']:g} s"),
-                      cell(f"{_clock(v['first'])}-{_clock(v['last'])}"),
-                      cell(v["untimed_units"]), cell(len(v["gaps"])),
-                      cell(f"{_clock(longest['from'])}-{_clock(longest['to'])}"
-                           if longest else "-"),
-                      cell(len(v["overlaps"])))
+            t.add_row(_cell(short(v[key]) if key == "file" else v[key]),
+                      _cell(f"{v['annotated_seconds']:g} s"),
+                      _cell(f"{_clock(v['first'])}-{_clock(v['last'])}"),
+                      _cell(v["untimed_units"]), _cell(len(v["gaps"])),
+                      _cell(f"{_clock(longest['from'])}-{_clock(longest['to'])}"
+                            if longest else "-"),
+                      _cell(len(v["overlaps"])))
         console.print(t)
-    cent = data.get("centrality")
-    if cent:
-        console.print()
-        console.print(Text(f"Centrality on the object projection ({cent['objects']} objects, "
-                           f"{cent['edges']} edges; Katz alpha {cent['katz_alpha']})",
-                           style="bold"))
-        for measure in ("degree", "eigenvector", "katz"):
-            entries = cent[measure]
-            if entries is None:
-                console.print(Text(f"  {measure}: did not converge"))
-                continue
-            top = max((e["value"] for e in entries), default=1.0) or 1.0
-            t = table(f"  {measure}", "object", "value", "")
-            t.columns[2].justify = "left"
-            for e in entries:
-                t.add_row(cell(e["object"]), cell(f"{e['value']:.4f}"),
-                          Bar(top, 0, e["value"], width=30))
-            console.print(t)
+
+
+def _print_centrality(console, cent: dict) -> None:
+    from rich.text import Text
+
+    console.print()
+    console.print(Text(f"Centrality on the object projection ({cent['objects']} objects, "
+                       f"{cent['edges']} edges; Katz alpha {cent['katz_alpha']})",
+                       style="bold"))
+    for measure in ("degree", "eigenvector", "katz"):
+        entries = cent[measure]
+        if entries is None:
+            console.print(Text(f"  {measure}: did not converge"))
+            continue
+        top = max((e["value"] for e in entries), default=1.0) or 1.0
+        rows = [(e["object"], f"{e['value']:.4f}", e["value"]) for e in entries]
+        console.print(_bar_table(f"  {measure}", ("object", "value"), rows, top, 30))
+
+
+def _print_gaps(console, data: dict) -> None:
+    from rich.text import Text
+
     console.print()
     missing = data["missing_motions"]
     console.print(Text("Motions missing from the success-rate table: "
@@ -247,3 +258,15 @@ def print_text(data: dict) -> None:
         console.print(Text(f"  {d['object']}  (needed by {d['units']} units)"))
     console.print(Text(f"kitchens: {', '.join(data['tables']['kitchens'])}; motions: "
                        f"{data['tables']['motions']}", style="dim"))
+
+
+def print_text(data: dict) -> None:
+    from rich.console import Console
+
+    console = Console(highlight=False, width=None if sys.stdout.isatty() else 110)
+    short = _shortener([f["file"] for f in data["files"]])
+    _print_counts(console, data, short)
+    _print_coverage(console, data["coverage"], short)
+    if data.get("centrality"):
+        _print_centrality(console, data["centrality"])
+    _print_gaps(console, data)
