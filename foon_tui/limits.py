@@ -84,6 +84,6 @@ def read_input(path: str | Path) -> bytes:
 
 
 def too_big(path: str | Path, limit: int) -> FoonError:
-    return FoonError(f"larger than the {limit / 1024 / 1024:g} MB input limit; "
+    return FoonError(f"larger than the input limit of {limit:,} bytes; "
                      f"raise it with --max-input-mb or ${MAX_INPUT_ENV}", str(path),
                      exit_code=EXIT_USAGE)

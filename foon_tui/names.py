@@ -19,6 +19,7 @@ import re
 from collections.abc import Iterator
 
 from .errors import EXIT_USAGE, FoonError
+from .limits import MAX_ID_DIGITS
 from .model import FunctionalUnit, Subgraph
 
 _ESCAPES = {"\t": "\\t", "\n": "\\n", "\r": "\\r"}
@@ -75,6 +76,18 @@ def unit_names(u: FunctionalUnit) -> Iterator[tuple[str, str]]:
                     yield f"item of state '{s.label}'", item
     if u.motion is not None:
         yield "motion label", u.motion.label
+        for span in u.motion.spans:
+            yield "motion time", span.start.text
+            yield "motion time", span.end.text
+
+
+def unit_ids(u: FunctionalUnit) -> Iterator[int]:
+    for o in u.inputs + u.outputs:
+        if o.id is not None:
+            yield o.id
+        yield from (s.id for s in o.states if s.id is not None)
+    if u.motion is not None and u.motion.id is not None:
+        yield u.motion.id
 
 
 def raw_lines(u: FunctionalUnit) -> Iterator[str]:
@@ -96,6 +109,10 @@ def subgraph_problems(sub: Subgraph, *, strict: bool = True
             problem = name_problem(text, strict=strict)
             if problem:
                 yield i, f"{what} {shorten(text)!r} contains {problem}"
+        for ident in unit_ids(u):
+            if not 0 <= ident < 10 ** MAX_ID_DIGITS:
+                yield i, f"id {shorten(str(ident)) if ident < 10 ** 40 else 'of 40+ digits'} " \
+                         f"is not 0 to {MAX_ID_DIGITS} digits"
         for raw in raw_lines(u):
             if line_problem(raw):
                 yield i, f"raw line {shorten(raw)!r} holds a line break"

@@ -11,6 +11,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from .errors import FoonError, os_reason
+from .limits import read_input
 from .model import KitchenItem, MotionRates
 
 
@@ -21,11 +22,14 @@ class TableError(FoonError):
         super().__init__(message, path, line, col)
 
 
-def _read_text(path: str | Path) -> str:
+def read_table_text(path: str | Path, what: str = "file") -> str:
+    """A side table's text: a regular file within the input limit, in UTF-8."""
     try:
-        data = Path(path).read_bytes()
+        data = read_input(path)
     except OSError as exc:
-        raise TableError(str(path), 1, 1, f"cannot read file: {os_reason(exc)}")
+        raise TableError(str(path), 1, 1, f"cannot read {what}: {os_reason(exc)}") from None
+    except FoonError as exc:
+        raise TableError(str(path), 1, 1, f"cannot read {what}: {exc.message}") from None
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -57,6 +61,10 @@ def parse_object_list(text: str, path: str = "<string>") -> list[KitchenItem]:
         raw = json.loads(text)
     except json.JSONDecodeError as exc:
         raise TableError(path, exc.lineno, exc.colno, f"invalid JSON: {exc.msg.lower()}") from None
+    except RecursionError:
+        raise TableError(path, 1, 1, "invalid JSON: nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer past Python's digit limit
+        raise TableError(path, 1, 1, f"invalid JSON: {str(exc)[:80].lower()}") from None
     if isinstance(raw, dict):  # a single goal object is accepted too
         raw = [raw]
     items = _fast_items(raw)
@@ -115,7 +123,7 @@ def _fast_items(raw) -> list[KitchenItem] | None:
 
 def load_object_list(path: str | Path) -> list[KitchenItem]:
     """A kitchen or goal file: a JSON array of ``{label, states, ingredients, container}``."""
-    return parse_object_list(_read_text(path), str(path))
+    return parse_object_list(read_table_text(path), str(path))
 
 
 def parse_motion_rates(text: str, path: str = "<string>") -> MotionRates:
@@ -138,7 +146,7 @@ def parse_motion_rates(text: str, path: str = "<string>") -> MotionRates:
 
 
 def load_motion_rates(path: str | Path) -> MotionRates:
-    return parse_motion_rates(_read_text(path), str(path))
+    return parse_motion_rates(read_table_text(path), str(path))
 
 
 def parse_utensils(text: str) -> list[str]:
@@ -146,7 +154,7 @@ def parse_utensils(text: str) -> list[str]:
 
 
 def load_utensils(path: str | Path) -> list[str]:
-    return parse_utensils(_read_text(path))
+    return parse_utensils(read_table_text(path))
 
 
 def known_objects(utensils: Iterable[str], kitchen: Iterable[KitchenItem]) -> set[str]:

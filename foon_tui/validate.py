@@ -16,6 +16,7 @@ from collections import Counter
 from collections.abc import Iterable, Mapping
 
 from .diagnostics import Diagnostic
+from .limits import MAX_FUZZY_CHARS
 from .model import FunctionalUnit, MotionRates, ObjectNode
 from .names import name_problem, shorten, unit_names
 from .parse import ParseResult, UnitLines, parse_text, reading_of
@@ -99,6 +100,9 @@ class _NearMiss:
             return self.memo[label]
         except KeyError:
             pass
+        if len(label) > MAX_FUZZY_CHARS:  # not a typo of anything, and costly to compare
+            self.memo[label] = None
+            return None
         best: tuple[int, int, str] | None = None
         ambiguous = False
         query = label.lower()

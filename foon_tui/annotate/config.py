@@ -213,6 +213,10 @@ def parse_config(text: str, path: str = CONFIG_NAME) -> Config:
         line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
         msg = _TOML_POS.sub("", str(exc)).strip().lower()
         raise ConfigError(path, line, col, f"invalid TOML: {msg}") from None
+    except RecursionError:  # tomllib recurses once per nesting level
+        raise ConfigError(path, 1, 1, "invalid TOML: nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer past Python's digit limit
+        raise ConfigError(path, 1, 1, f"invalid TOML: {str(exc)[:80].lower()}") from None
     try:
         return Config.model_validate(raw)
     except ValidationError as exc:

@@ -13,8 +13,9 @@ from __future__ import annotations
 import shlex
 from pathlib import Path
 
-from ..errors import os_reason
+from ..limits import MAX_FUZZY_CHARS, MAX_ID_DIGITS, is_ascii_digits
 from ..model import KitchenItem
+from ..names import shorten
 from .identity import Identity, item_identity
 from .prepared import PreparedFoon
 from .result import Obj
@@ -55,7 +56,8 @@ def _candidates(p: PreparedFoon, numbers: list[int]) -> list[str]:
 def _nearest_labels(p: PreparedFoon, label: str) -> list[str]:
     from rapidfuzz import fuzz, process
 
-    return [m[0] for m in process.extract(label, list(p.by_label), scorer=fuzz.WRatio, limit=5)]
+    query = label[:MAX_FUZZY_CHARS]  # WRatio is quadratic in the length; typos are short
+    return [m[0] for m in process.extract(query, list(p.by_label), scorer=fuzz.WRatio, limit=5)]
 
 
 def resolve(p: PreparedFoon, label: str, states: list[str] | None = None,
@@ -72,7 +74,7 @@ def resolve(p: PreparedFoon, label: str, states: list[str] | None = None,
     if not numbers:
         near = _nearest_labels(p, label)
         hint = f"; nearest labels: {', '.join(repr(n) for n in near)}" if near else ""
-        raise GoalError(f"goal '{label}' is in no unit of the FOON{hint}")
+        raise GoalError(f"goal '{shorten(label, 80)}' is in no unit of the FOON{hint}")
     if not exact:
         if len(numbers) == 1:
             return p.views[numbers[0]].identity
@@ -98,7 +100,7 @@ def resolve_item(p: PreparedFoon, item: KitchenItem) -> Identity:
 
 def read_goal_json(arg: str) -> KitchenItem:
     """The goal named by ``--goal-json``: JSON text, or PATH[#INDEX|#LABEL]."""
-    from ..tables import TableError, parse_object_list
+    from ..tables import parse_object_list, read_table_text
 
     text = arg.lstrip()
     if text.startswith(("{", "[")):
@@ -107,11 +109,7 @@ def read_goal_json(arg: str) -> KitchenItem:
     path, selector = arg, None
     if not Path(arg).is_file() and "#" in arg:
         path, _, selector = arg.rpartition("#")
-    try:
-        data = Path(path).read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise TableError(path, 1, 1, f"cannot read goal file: {os_reason(exc)}") from None
-    return _select(parse_object_list(data, path), selector, path)
+    return _select(parse_object_list(read_table_text(path, "goal file"), path), selector, path)
 
 
 def _select(items: list[KitchenItem], selector: str | None, where: str) -> KitchenItem:
@@ -126,7 +124,7 @@ def _select(items: list[KitchenItem], selector: str | None, where: str) -> Kitch
         raise GoalError("\n".join([
             f"{where} holds {len(items)} goals; pick one with '#INDEX' (from 0) or '#LABEL':",
             *listing, *more]))
-    if selector.strip().isdigit():
+    if is_ascii_digits(selector.strip()) and len(selector.strip()) <= MAX_ID_DIGITS:
         n = int(selector)
         if n >= len(items):
             raise GoalError(f"{where}#{n}: the list has {len(items)} goals (#0 to "
@@ -135,6 +133,7 @@ def _select(items: list[KitchenItem], selector: str | None, where: str) -> Kitch
     hits = [i for i in items if i.label == selector]
     if len(hits) != 1:
         what = "no goal" if not hits else f"{len(hits)} goals"
-        raise GoalError(f"{where}#{selector}: {what} labelled '{selector}'; use '#INDEX' "
+        shown = shorten(selector, 80)
+        raise GoalError(f"{where}#{shown}: {what} labelled '{shown}'; use '#INDEX' "
                         "(from 0) instead")
     return hits[0]

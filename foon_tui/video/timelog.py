@@ -20,6 +20,8 @@ from pathlib import Path
 from typing import BinaryIO
 
 import srt
+
+from ..limits import MAX_ID_DIGITS, is_ascii_digits
 import webvtt
 from webvtt.errors import MalformedCaptionError, MalformedFileError
 
@@ -117,7 +119,8 @@ def parse_plain_line(text: str, *, path: str | os.PathLike[str], line: int) -> C
         raise TimelogError(path, line, f"{exc} (lines look like '1:05<TAB>text')") from None
     # A marks log line: time, text, file, unit (older logs have the first two only).
     fields = note.split("\t") if separator == "\t" else [note]
-    if len(fields) == 3 and fields[2].strip().isdigit():
+    unit = fields[2].strip() if len(fields) == 3 else ""
+    if is_ascii_digits(unit) and len(unit) <= MAX_ID_DIGITS:
         return Cue(start, None, fields[0].strip(), line, fields[1].strip() or None,
                    int(fields[2]))
     return Cue(start, None, note.strip(), line)
@@ -129,7 +132,7 @@ def load_srt(path: str | os.PathLike[str]) -> list[Cue]:
     for first_line, block in _blocks(_read_text(path)):
         try:
             subtitles = list(srt.parse(block))
-        except srt.SRTParseError:
+        except (srt.SRTParseError, OverflowError, ValueError):  # a 400-digit hour overflows
             raise TimelogError(path, *_explain_srt_block(first_line, block)) from None
         if len(subtitles) != 1:
             raise TimelogError(path, *_explain_srt_block(first_line, block))

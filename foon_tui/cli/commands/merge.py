@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ...errors import os_reason
+from ...errors import FoonError, os_reason
 
 EPILOG = """\
 examples:
@@ -102,7 +102,8 @@ def run(args: argparse.Namespace) -> int:
         try:
             write_atomic(args.output, text.encode("utf-8"))
         except OSError as exc:
-            print(f"{args.output}: cannot write: {os_reason(exc)}",
+            reason = exc.message if isinstance(exc, FoonError) else os_reason(exc)
+            print(f"{args.output}: cannot write: {reason}",
                   file=sys.stderr)
             return 2
     else:

@@ -182,6 +182,9 @@ def load_foons(paths, doing: str, flag: str = ""):
         raise InputError(f"{', '.join(map(str, paths))}: no FOON files found "
                          "(expected .txt or .foon)")
     for r in results:
+        unreadable = [d for d in r.diagnostics if d.code == "FOON100"]
+        if unreadable:  # a FIFO, a device, a file over the limit: never half a FOON
+            raise InputError(f"{unreadable[0]} (--foon)")
         errors = [d for d in r.diagnostics if d.is_error]
         if errors:
             print(f"warning: {errors[0]} (and {len(errors) - 1} more errors in this file); "

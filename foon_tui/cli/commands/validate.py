@@ -160,11 +160,6 @@ def run(args: argparse.Namespace) -> int:
         if missing:
             return 2
         files = [f for f in dict.fromkeys(files)]
-        odd = [f for f in files if not f.is_file()]
-        for f in odd:
-            _write(sys.stderr, f"{_shown(f)}: not a regular file\n")
-        if odd:
-            return 2
         if not files:
             return _fail("no FOON files found in "
                          + ", ".join(_shown(p) for p in args.paths)
