@@ -49,16 +49,20 @@ def test_merge_refuses_a_target_that_is_not_a_regular_file(kind, good, tmp_path,
         os.mkfifo(target)
     elif kind == "folder":
         target.mkdir()
+    elif os.geteuid() == 0:  # a device node of our own: a regression must not hit /dev
+        os.mknod(target, 0o666 | stat.S_IFCHR, os.makedev(1, 7))
     else:
-        target = Path("/dev/full")
+        target = Path("/dev/full")  # not writable without root: safe to aim at
     before = os.stat(target).st_mode
     assert main(["merge", str(good), "-o", str(target), "-q"]) == 2
     assert "not a regular file" in one_line(capsys.readouterr().err)
     assert os.stat(target).st_mode == before  # still a FIFO, folder or device
 
 
-def test_merge_to_dev_stdout_on_a_pipe_is_refused(good):
-    result = foon("merge", str(good), "-q", "-o", "/dev/stdout")
+def test_merge_to_dev_stdout_on_a_pipe_is_refused(good, tmp_path):
+    stdout = tmp_path / "stdout"  # what /dev/stdout is, without risking /dev itself
+    stdout.symlink_to("/proc/self/fd/1")
+    result = foon("merge", str(good), "-q", "-o", str(stdout))
     assert result.returncode == 2
     assert "a FIFO (named pipe), not a regular file" in one_line(result.stderr)
 
@@ -109,6 +113,8 @@ def test_a_temp_file_left_by_kill_9_is_removed_by_the_next_write(good, tmp_path)
 # --- stdout --------------------------------------------------------------------------
 
 def test_stdout_on_a_full_disk_is_an_error(good):
+    if not stat.S_ISCHR(os.stat("/dev/full").st_mode):
+        pytest.skip("/dev/full is not the full device here")
     with open("/dev/full", "w") as full:
         result = foon("merge", str(good), "-q", stdout=full)
     assert result.returncode == 2

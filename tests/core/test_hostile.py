@@ -174,3 +174,14 @@ def test_unreadable_subfolder_is_reported(tmp_path, monkeypatch):
     assert locked in files
     assert [d.message.split(":")[0] for r in results for d in r.diagnostics] == [
         "cannot read folder"]
+
+
+def test_timelog_with_a_400_digit_time_is_a_timelog_error(tmp_path):
+    from foon_tui.video.timelog import TimelogError, load_timelog
+
+    with pytest.raises(TimelogError, match=r"timelog_400_digits.txt:2: "):
+        load_timelog(HOSTILE / "timelog_400_digits.txt")  # OverflowError before
+    srt = tmp_path / "marks.srt"
+    srt.write_text("1\n" + "9" * 400 + ":00:00,000 --> 00:00:02,000\nhi\n\n")
+    with pytest.raises(TimelogError, match=r"marks.srt:2: "):
+        load_timelog(srt)

@@ -511,8 +511,8 @@ def test_cli_a_named_fifo_is_refused(tmp_path, capsys):
     if not hasattr(os, "mkfifo"):
         pytest.skip("no FIFOs on this system")
     os.mkfifo(tmp_path / "pipe.txt")
-    code, _, err = run([tmp_path / "pipe.txt"], capsys)
-    assert code == 2 and "not a regular file" in err
+    code, out, err = run([tmp_path / "pipe.txt"], capsys)
+    assert code == 2 and "FOON100 cannot read file: a FIFO (named pipe), not a regular file" in out
 
 
 def test_cli_non_utf8_file_name(tmp_path, capsys):
