@@ -503,23 +503,29 @@ class _Checker:
         id_label: dict[tuple[str, int], tuple[str, tuple]] = {}
         reported: set[tuple] = set()
 
+        def clash(code: str, first: dict, key: tuple, value, where: tuple) -> tuple | None:
+            """(the other value, its line) when ``key`` was first seen with another value;
+            once per key."""
+            got = first.setdefault(key, (value, where))
+            if got[0] == value or (code, key) in reported:
+                return None
+            reported.add((code, key))
+            return got[0], self._where(got[1])
+
         def see(kind: str, label: str, ident: int | None, where: tuple) -> None:
             if ident is None:
                 return
-            got = label_id.setdefault((kind, label), (ident, where))
-            if got[0] != ident and ("501", kind, label) not in reported:
-                reported.add(("501", kind, label))
-                line, line0 = self._where(where), self._where(got[1])
-                self.emit(line, 2, "FOON501",
-                          f"{_KIND[kind]} '{label}' is {kind}{ident} here but {kind}{got[0]} on "
+            what = _KIND[kind]
+            if seen := clash("FOON501", label_id, (kind, label), ident, where):
+                other, line0 = seen
+                self.emit(self._where(where), 2, "FOON501",
+                          f"{what} '{label}' is {kind}{ident} here but {kind}{other} on "
                           f"line {line0}; one label keeps one id throughout the file")
-            had = id_label.setdefault((kind, ident), (label, where))
-            if had[0] != label and ("502", kind, ident) not in reported:
-                reported.add(("502", kind, ident))
-                line, line0 = self._where(where), self._where(had[1])
-                self.emit(line, 2, "FOON502",
-                          f"id {kind}{ident} is {_KIND[kind]} '{label}' here but '{had[0]}' on "
-                          f"line {line0}; one id names one {_KIND[kind]}, so renumber one of them")
+            if seen := clash("FOON502", id_label, (kind, ident), label, where):
+                other, line0 = seen
+                self.emit(self._where(where), 2, "FOON502",
+                          f"id {kind}{ident} is {what} '{label}' here but '{other}' on "
+                          f"line {line0}; one id names one {what}, so renumber one of them")
 
         for i, u in enumerate(units):
             for side, objs in (("in", u.inputs), ("out", u.outputs)):

@@ -9,7 +9,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 
-from ..errors import FoonError
+from ..errors import FoonError, os_reason
 
 INSTALL_HINT = ("Graphviz's 'dot' program is not installed (or not on PATH): install "
                 "graphviz (e.g. 'apt install graphviz') or use --to dot for the source")
@@ -34,7 +34,7 @@ def render(source: str, fmt: str) -> bytes:
         raise FoonError(f"dot took longer than {TIMEOUT} s; export --to dot and render a "
                         "smaller part") from None
     except OSError as exc:
-        raise FoonError(f"cannot run {program}: {(exc.strerror or str(exc)).lower()}") from None
+        raise FoonError(f"cannot run {program}: {os_reason(exc)}") from None
     if done.returncode != 0:
         reason = done.stderr.decode("utf-8", "replace").strip().splitlines()
         raise FoonError(f"dot failed ({reason[0] if reason else f'exit {done.returncode}'})",

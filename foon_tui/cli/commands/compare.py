@@ -33,14 +33,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     from ...search import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "compare",
-        help="compare retrieval algorithms over a list of goals",
-        description="Run retrieval algorithms on every goal of a goal list and tabulate the "
-        "task trees' unit counts and average success rates.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "compare", help="compare retrieval algorithms over a list of goals",
+                    description="Run retrieval algorithms on every goal of a goal list and "
+                    "tabulate the task trees' unit counts and average success rates.",
+                    epilog=EPILOG)
     add_table_options(p)
     p.add_argument("--goals", required=True, metavar="GOALS.json",
                    help="goal list in the format of goal_nodes.json")

@@ -23,14 +23,10 @@ Then run: foon tui my-workspace
 def register(sub: argparse._SubParsersAction) -> None:
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "init",
-        help="create an annotation workspace",
-        description="Create a workspace for 'foon tui': a documented foon.toml and the "
-        "subgraphs/, videos/, logs/ and kitchens/ folders. Existing files are kept.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "init", help="create an annotation workspace",
+                    description="Create a workspace for 'foon tui': a documented foon.toml and the "
+                    "subgraphs/, videos/, logs/ and kitchens/ folders. Existing files are kept.",
+                    epilog=EPILOG)
     p.add_argument("dir", nargs="?", default=".", metavar="DIR",
                    help="folder to create or fill (default: the current folder)")
     p.add_argument("--demo", action="store_true",

@@ -34,14 +34,10 @@ SHOWN = 50  # errors listed before '... and N more'
 def register(sub: argparse._SubParsersAction) -> None:
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "merge",
-        help="merge subgraphs into a universal FOON",
-        description="Merge subgraph files, folders and universal FOONs into one universal FOON, "
-        "without duplicate units.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "merge", help="merge subgraphs into a universal FOON",
+                    description="Merge subgraph files, folders and universal FOONs into one "
+                    "universal FOON, without duplicate units.",
+                    epilog=EPILOG)
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default: stdout)")
     p.add_argument(

@@ -17,14 +17,10 @@ examples:
 def register(sub: argparse._SubParsersAction) -> None:
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "schema",
-        help="write or check the JSON Schemas",
-        description="The JSON Schemas in schemas/ (FOON files, object lists, foon.toml) are\n"
-        "generated from the pydantic models.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "schema", help="write or check the JSON Schemas",
+                    description="The JSON Schemas in schemas/ (FOON files, object lists, "
+                    "foon.toml) are\ngenerated from the pydantic models.",
+                    epilog=EPILOG)
     p.add_argument("name", nargs="?", help="print one schema (subgraph, object-list, ...)")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--write", action="store_true", help="regenerate the schema files")

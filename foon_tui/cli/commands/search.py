@@ -47,14 +47,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     from ...search import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "search",
-        help="retrieve a task tree for a goal",
-        description="Search a universal FOON backwards from a goal object for a task tree "
-        "the kitchen can make.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "search", help="retrieve a task tree for a goal",
+                    description="Search a universal FOON backwards from a goal object for a "
+                    "task tree the kitchen can make.",
+                    epilog=EPILOG)
     add_table_options(p)
     add_goal_options(p, "goal (give --goal or --goal-json)")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="bfs",
@@ -261,7 +257,8 @@ def _print(found: list, files: list[str], results, args: argparse.Namespace) -> 
         for n, result in enumerate(found):
             last = n == len(found) - 1
             if len(found) > 1:
-                sys.stdout.write(f"{'' if n == 0 else chr(10)}── tree {n + 1} of {len(found)}\n")
+                gap = "" if n == 0 else "\n"
+                sys.stdout.write(f"{gap}── tree {n + 1} of {len(found)}\n")
             if sys.stdout.isatty():
                 print_rich(result, files if last else ())
             else:

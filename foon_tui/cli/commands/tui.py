@@ -20,14 +20,10 @@ Unsaved edits are journalled and offered back after a crash.
 def register(sub: argparse._SubParsersAction) -> None:
     from ..dispatch import add_command
 
-    p = add_command(
-        sub,
-        "tui",
-        help="annotate subgraphs in the terminal app",
-        description="Open a workspace in the annotator app: write functional units, merge "
-        "them live into the universal FOON, search it in a side pane.",
-        epilog=EPILOG,
-    )
+    p = add_command(sub, "tui", help="annotate subgraphs in the terminal app",
+                    description="Open a workspace in the annotator app: write functional units, "
+                    "merge them live into the universal FOON, search it in a side pane.",
+                    epilog=EPILOG)
     p.add_argument("workspace", nargs="?", metavar="WORKSPACE",
                    help="workspace folder or subgraph file (default: the current folder "
                    "when it is a workspace, else the demo workspace)")

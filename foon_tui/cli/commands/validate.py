@@ -40,14 +40,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     from ...diagnostics import CODES, Severity
 
     warnings = ", ".join(c for c, info in CODES.items() if info.severity is Severity.WARNING)
-    p = add_command(
-        sub,
-        "validate",
-        help="check FOON files for syntax, structure, time and vocabulary problems",
-        description="Check FOON subgraph or universal files, and folders of them, for\n"
-        "syntax, structure, time, vocabulary and id problems.",
-        epilog=EPILOG.format(warnings=warnings),
-    )
+    p = add_command(sub, "validate",
+                    help="check FOON files for syntax, structure, time and vocabulary problems",
+                    description="Check FOON subgraph or universal files, and folders of them, for\n"
+                    "syntax, structure, time, vocabulary and id problems.",
+                    epilog=EPILOG.format(warnings=warnings))
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
     p.add_argument("--format", choices=("text", "json", "github"), default="text",
                    help="output format (default: text)")

@@ -27,6 +27,7 @@ from textual.reactive import reactive
 from textual.scroll_view import ScrollView
 from textual.strip import Strip
 
+from ....errors import os_reason
 from ....times import format_clock
 from ....video.timelog import Cue, LogTail, TimelogError, add_cues, cue_at, load_timelog
 
@@ -352,7 +353,7 @@ def _read_log(path: Path, tail: LogTail | None,
     except FileNotFoundError:
         return LogSnapshot([], True, [], missing=True), None
     except OSError as exc:
-        return LogSnapshot([], True, [f"{path}: cannot read: {exc.strerror or exc}"]), None
+        return LogSnapshot([], True, [f"{path}: cannot read: {os_reason(exc)}"]), None
     new_stamp = (st.st_ino, st.st_size, st.st_mtime_ns)
     if new_stamp == stamp:
         return None, stamp
