@@ -22,6 +22,7 @@ from .prepared import INF, Kitchen, PreparedFoon
 class Closure:
     reachable: list[bool]  # per object
     runnable: list[bool]  # per unit
+    bounds: tuple[list[int], list[int]]  # depth_bounds: level per object, need per unit
 
 
 def closure(p: PreparedFoon, kitchen: Kitchen, utensils: frozenset[str]) -> Closure:
@@ -35,7 +36,7 @@ def closure(p: PreparedFoon, kitchen: Kitchen, utensils: frozenset[str]) -> Clos
 
     def build() -> Closure:
         bound, need = bounds
-        return Closure([b != INF for b in bound], [n != INF for n in need])
+        return Closure([b != INF for b in bound], [n != INF for n in need], bounds)
 
     return p.kitchen_cache(kitchen, ("closure", utensils), build)
 

@@ -3,8 +3,10 @@
 The fewest units is NP-hard (set cover reduces to it), so a solver does the work:
 
 1. the forward closure from the kitchen (:mod:`.closure`) tells an infeasible goal at once;
-2. the instant tree (:mod:`.heuristic`) is the first answer and the solver's warm start;
-3. the 0-1 program on the goal's backward subgraph, restricted to units that can run:
+2. the goal's backward subgraph, restricted to units that can run (:mod:`.closure`);
+   the instant tree (:mod:`.heuristic`) on it is the first answer and the warm start;
+3. the 0-1 program on that subgraph (for units and lex, only the units that fit in a tree
+   no larger than the instant one: :func:`.closure.within_size`):
    a variable ``x_u`` per unit (in the tree) and ``y_o`` per object (needed), with
    ``y_goal = 1``, ``x_u <= y_i`` for each queued input ``i`` of ``u`` that the kitchen
    lacks, and ``y_o <= sum of x_u over the units making o``;
@@ -37,7 +39,7 @@ from dataclasses import dataclass, field
 from .algorithms import strong_components
 from .closure import Subgraph, backward, closure, within_size
 from .executable import run_order, tree_within
-from .heuristic import cheapest, tree_of
+from .heuristic import cheapest, shallowest, tree_of
 from .prepared import Kitchen, PreparedFoon
 
 OBJECTIVES = ("units", "success", "lex")
@@ -305,20 +307,20 @@ def optimal_trees(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
         return Answer([], False, True, float("inf"), None, 0, 0)
     queued = p.queued(utensils)
     makes = p.unit_makes
-    weights = unit_weights(p, objective, table)
-    wkey = ("cheapest", utensils, objective,
-            tuple(sorted(table.items())) if objective != "units" else None)
-    via = p.kitchen_cache(kitchen, wkey, lambda: cheapest(p, k, utensils, weights))
-    first = tree_within(tree_of(goal, via, k, queued) or (), goal, k, queued, makes)
+    bound, need = cl.bounds
+    first = tree_within(shallowest(p.producers, goal, k, queued, bound, need) or (), goal, k,
+                        queued, makes)
     first_seconds = time.perf_counter() - started
     sub = backward(p, goal, k, queued, cl.runnable)
+    weigh = unit_weights(p, objective, table)
+    via = cheapest(sub.units, k, queued, makes, weigh)
+    better = tree_within(tree_of(goal, via, k, queued) or (), goal, k, queued, makes)
+    if better is not None and (first is None or sum(map(weigh.__getitem__, better))
+                               < sum(map(weigh.__getitem__, first))):
+        first = better
     if objective != "success" and alternatives == 1 and first is not None:
         # Only units that fit in a tree no larger than the instant one (for units and
         # lex, whose first concern is the unit count; not for the k-th best trees).
-        from .algorithms import depth_bounds
-
-        need = p.kitchen_cache(kitchen, ("bounds", utensils),
-                               lambda: depth_bounds(p, k, queued))[1]
         sub = backward(p, goal, k, queued,
                        within_size(p, sub, goal, k, queued, need, len(first)))
     if objective == "units":

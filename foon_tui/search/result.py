@@ -120,7 +120,7 @@ class BlockedLink(Value):
     DEFAULTS: ClassVar[dict] = {"object": None, "unit": None, "others": None}
     _REPR_SKIP = frozenset()
 
-    def __init__(self, object: Obj, unit: UnitRef, others: int) -> None:  # noqa: A002
+    def __init__(self, object: Obj, unit: UnitRef, others: int) -> None:
         _set(self, "object", object)
         _set(self, "unit", unit)
         _set(self, "others", others)
@@ -146,7 +146,7 @@ class Blocked(Value):
     DEFAULTS: ClassVar[dict] = {"object": None, "chain": list, "tried": list}
     _REPR_SKIP = frozenset()
 
-    def __init__(self, object: Obj, chain: list[BlockedLink] | None = None,  # noqa: A002
+    def __init__(self, object: Obj, chain: list[BlockedLink] | None = None,
                  tried: list[UnitRef] | None = None) -> None:
         _set(self, "object", object)
         _set(self, "chain", list(chain or ()))

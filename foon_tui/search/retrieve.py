@@ -44,16 +44,16 @@ def prepare(source: UniversalIndex | PreparedFoon | Iterable) -> PreparedFoon:
 def prepare_kitchen(foon: UniversalIndex | PreparedFoon, kitchen: Kitchen,
                     utensils: Iterable[str] = ()) -> None:
     """Build now what searches against this kitchen would build on first use: its objects,
-    the queued inputs for these utensils and the depth bounds of ``ids`` (e.g. right after
-    a kitchen is loaded, so that the first search is as fast as the others)."""
+    the queued inputs for these utensils, the depth bounds of ``ids`` and the forward
+    closure of ``optimal`` (e.g. right after a kitchen is loaded, so that the first search
+    is as fast as the others)."""
+    from .closure import closure
+
     p = prepare(foon)
     utensils = frozenset(utensils)
     with p.lock:
         p.sync()
-        k = p.kitchen_objects(kitchen)
-        queued = p.queued(utensils)
-        p.kitchen_cache(kitchen, ("bounds", utensils),
-                        lambda: algorithms.depth_bounds(p, k, queued))
+        closure(p, kitchen, utensils)  # its objects, queued inputs and depth bounds too
 
 
 def goal_identity(goal: Goal) -> Identity:

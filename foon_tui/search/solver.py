@@ -70,6 +70,7 @@ class HighsProgram:
 
         self._np = np
         self._inf = highspy.kHighsInf
+        self.cost = list(cost)
         h = self.h = new_highs()
         for key, value in (("output_flag", False), ("mip_rel_gap", 0.0),
                            ("mip_abs_gap", abs_gap), ("threads", 1)):
@@ -110,6 +111,18 @@ class HighsProgram:
         self.h.setSolution(sol)
 
     def solve(self, seconds: float) -> Outcome:
+        out = self._run(seconds)
+        if out.values and out.status == "optimal":
+            # HiGHS 1.16 may report a better optimum than the point it hands back (seen
+            # when a warm start is set and the program is solved in presolve): the point
+            # is then the warm start. Solve again without it.
+            own = sum(c for c, v in zip(self.cost, out.values) if v)
+            if own > out.objective + 1e-6 * max(1.0, abs(out.objective)):
+                self.h.clearSolver()
+                out = self._run(seconds)
+        return out
+
+    def _run(self, seconds: float) -> Outcome:
         import highspy
 
         h = self.h

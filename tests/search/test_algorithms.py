@@ -500,6 +500,7 @@ def test_prepare_kitchen_builds_the_caches_and_changes_no_result():
     prepared = PreparedFoon(units_of(SOUP))
     kitchen = Kitchen(SOUP_KITCHEN)
     prepare_kitchen(prepared, kitchen, ["pot"])
-    assert prepared._by_kitchen[kitchen].keys() == {"objects", ("bounds", frozenset({"pot"}))}
+    assert prepared._by_kitchen[kitchen].keys() == {
+        "objects", ("bounds", frozenset({"pot"})), ("closure", frozenset({"pot"}))}
     r = search(prepared, SOUP_GOAL, kitchen, ["pot"], {}, "ids")
     assert motions(r) == ["simmer"]
