@@ -19,9 +19,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .diagnostics import Diagnostic
 from .files import load
 from .index import UniversalIndex
-from .diagnostics import Diagnostic
 from .model import Dialect, FunctionalUnit, Header, Motion, ObjectNode, State, Subgraph
 from .parse import ParseResult
 

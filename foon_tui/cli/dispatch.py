@@ -28,7 +28,8 @@ _OUTPUT_ERRNOS = frozenset({errno.ENOSPC, errno.EIO, errno.EFBIG,
                             getattr(errno, "EDQUOT", errno.ENOSPC)})
 
 # Order is the order shown in ``foon --help``.
-COMMANDS = ("validate", "merge", "schema", "search", "compare", "export", "stats", "init", "tui")
+COMMANDS = ("validate", "merge", "schema", "search", "compare", "export", "stats", "cache", "init",
+            "tui")
 
 EPILOG = """\
 examples:

@@ -159,19 +159,22 @@ def add_table_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--kitchen", metavar="K.json", help="kitchen object list")
     p.add_argument("--utensils", metavar="U.txt", help="utensil labels, one per line")
     p.add_argument("--motions", metavar="M.txt", help="motion success rates, label<TAB>rate")
+    p.add_argument("--no-cache", action="store_true",
+                   help="parse the FOONs afresh, without the parse cache in "
+                   "$XDG_CACHE_HOME/foon-tui ('foon cache clear' empties it)")
 
 
 class InputError(Exception):
     """Bad input: the message is printed as it is and the exit code is 2."""
 
 
-def load_foons(paths, doing: str, flag: str = ""):
+def load_foons(paths, doing: str, flag: str = "", *, cache: bool = False):
     """(index, parse results) of the FOON files under ``paths``; raises InputError when a
     path is missing or holds no FOON file, and warns of files with errors (``doing`` says
-    what goes on with what could be read)."""
-    from ...files import load
+    what goes on with what could be read). ``cache``: use the parse cache."""
+    from ...cache import load_cached
 
-    index, results, missing = load(paths)
+    index, results, missing = load_cached(paths, use_cache=cache)
     if missing:
         raise InputError("\n".join(f"{m}:1:1: no such file or folder{flag}" for m in missing))
     if not results:
@@ -194,7 +197,7 @@ def load_inputs(args: argparse.Namespace):
     from ...search.prepared import PreparedFoon
     from ...tables import TableError
 
-    index, results = load_foons(args.foon, "searching", " (--foon)")
+    index, results = load_foons(args.foon, "searching", " (--foon)", cache=not args.no_cache)
     try:
         tables = load_tables(resolve_tables(args.foon, args.kitchen, args.utensils,
                                             args.motions))
