@@ -3,7 +3,8 @@
 Every figure is measured in this run, next to the baseline from this run: a whole
 Python process that reads FOON.txt and splits it into lines. Whole-process figures are
 CPU time (user + system) of the child, median of ``--runs``; in-process ones are wall
-time with the node caches cleared before every run.
+time with the node caches cleared before every run and the cyclic GC paused, as the CLI
+runs a command.
 
     python benchmarks/bench_speed.py [--data ../shared/foon-data] [--runs 7]
     python benchmarks/bench_speed.py --million      also the 1M-unit run (minutes, ~GBs)
@@ -50,7 +51,8 @@ def in_process(fn, runs: int) -> float:
         clear_caches()
         gc.collect()
         t = time.perf_counter()
-        fn()
+        with paused_gc():  # as the CLI runs every command
+            fn()
         times.append((time.perf_counter() - t) * 1000)
     return statistics.median(times)
 

@@ -104,6 +104,8 @@ def subgraph_problems(sub: Subgraph, *, strict: bool = True
     """(unit index or None, message) for everything in ``sub`` that cannot be written
     safely as FOON text: unsafe names, raw lines or headers of more than one line,
     layout lines that are not blank or ``//``."""
+    if _all_clear(sub, strict):
+        return
     for i, u in enumerate(sub.units):
         for what, text in unit_names(u):
             problem = name_problem(text, strict=strict)
@@ -124,6 +126,40 @@ def subgraph_problems(sub: Subgraph, *, strict: bool = True
             yield None, f"layout line {shorten(tok)!r} must be '#', 'U', '//' or blank"
 
 
+def _all_clear(sub: Subgraph, strict: bool) -> bool:
+    """True when nothing in ``sub`` can be a problem: one regex search over every name
+    (each shared node once), joined by spaces, which no pattern matches or spans."""
+    names: list[str] = []
+    raws: list[str] = []
+    add, add_raw = names.append, raws.append
+    seen: set[int] = set()
+    for u in sub.units:
+        for o in u.inputs + u.outputs:
+            if id(o) in seen:
+                continue
+            seen.add(id(o))
+            add(o.label)
+            if o.category is not None:
+                add(o.category)
+            if o.raw is not None:
+                add_raw(o.raw)
+            for st in o.states:
+                add(st.label)
+                names.extend(st.related or ())
+                names.extend(st.ingredients or ())
+                if st.raw is not None:
+                    add_raw(st.raw)
+        if u.motion is not None:
+            add(u.motion.label)
+            if u.motion.raw is not None:
+                add_raw(u.motion.raw)
+    if (_UNSAFE if strict else _STRUCTURAL).search(" ".join(names)) or "\n" in "".join(raws):
+        return False
+    return not any(line_problem(h.text) or not h.text.lstrip().startswith("#")
+                   for h in sub.headers) and all(
+        tok in ("#", "U") or tok.strip() in ("", "//") for tok in sub.layout or ())
+
+
 def check_writable(sub: Subgraph) -> None:
     """Raise :class:`UnsafeText` for the first thing that cannot be written safely."""
     for i, message in subgraph_problems(sub, strict=False):
@@ -137,6 +173,8 @@ def shorten(text: str, width: int = 40) -> str:
 
 def escape_field(text: str) -> str:
     """A provenance file name or source as one tab-free field (see the module doc)."""
+    if "\\" not in text and "\t" not in text and "\n" not in text and "\r" not in text:
+        return text  # nearly every name: nothing to escape
     out = []
     for i, ch in enumerate(text):
         if ch in _ESCAPES:
