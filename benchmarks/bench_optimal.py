@@ -346,21 +346,23 @@ def bench_synthetic(n_units: int, time_limit: float) -> None:
     t = time.perf_counter()
     g0 = prepared.lookup(item_identity(goals[0]))
     optimal_trees(prepared, g0, kitchen, frozenset(), {}, "units", 0.001)
-    print(f"  first optimal search (builds the per-kitchen instant-tree pass): "
-          f"{(time.perf_counter() - t) * 1000:.0f} ms")
+    print(f"  first optimal search: {(time.perf_counter() - t) * 1000:.0f} ms")
+    print("  first: units of the first answer (the closure-level tree); best: of the exact search")
     print(f"  {'goal':10} {'objects':>8} {'first ms':>9} {'first':>6} {'best':>5} "
           f"{'bound':>6} {'gap':>6} {'proved':>6} {'exact ms':>9} {'bfs':>5} {'ids':>5}")
     firsts, proved_n, gaps = [], 0, []
     tot = {"optimal": 0, "bfs": 0, "ids": 0}
-    from foon_tui.search.heuristic import tree_of
+    from foon_tui.search.closure import closure
+    from foon_tui.search.heuristic import shallowest
 
     for goal in goals:
         g = prepared.lookup(item_identity(goal))
         t = time.perf_counter()
         r = search(prepared, goal, kitchen, (), {}, "optimal", time_limit=time_limit)
         ms = (time.perf_counter() - t) * 1000
-        via = prepared.kitchen_cache(kitchen, ("cheapest", frozenset(), "units", None), None)
-        heur = tree_of(g, via, prepared.kitchen_objects(kitchen), prepared.queued(frozenset()))
+        bound, need = closure(prepared, kitchen, frozenset()).bounds
+        heur = shallowest(prepared.producers, g, prepared.kitchen_objects(kitchen),
+                          prepared.queued(frozenset()), bound, need)
         first_units = len(heur) if heur is not None else "-"
         bfs = search(prepared, goal, kitchen, (), {}, "bfs")
         ids = search(prepared, goal, kitchen, (), {}, "ids")
