@@ -13,6 +13,7 @@ traceback only with ``--debug``, so that CI never reads a crash as "problems fou
 from __future__ import annotations
 
 import argparse
+import contextlib
 import errno
 import importlib
 import os
