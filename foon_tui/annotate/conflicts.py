@@ -119,20 +119,20 @@ def adopt_merge(doc: Document, merged: MergeResult) -> None:
     doc.restore(merged.text)
 
 
-def keep_both(doc: Document, stamp: str, root: Path) -> Path:
-    """Write the annotator's version to the workspace's ``.foon/conflicts/`` ("keep both").
+def keep_both(doc: Document, copy: Path, root: Path) -> Path:
+    """Write the annotator's version to ``copy`` ("keep both"; :func:`conflict_copy_path`
+    gives it, in the workspace's ``.foon/conflicts/``).
 
-    The folder is made a 0700 folder of ours that does not lead out of the workspace (a
+    The folders are made 0700 folders of ours that do not lead out of the workspace (a
     clone may have planted a symlink there), and the copy is a fresh file renamed into
     place, so nothing is written through a link.
     """
     from . import private
-    from .document import conflict_copy_path
-    from .workspace import STATE_DIR
 
-    folder = root / STATE_DIR / "conflicts"
-    private.private_dir(folder.parent, root)
-    private.private_dir(folder, root)
-    copy = conflict_copy_path(doc.path, stamp, folder)
+    for folder in reversed([copy.parent, *copy.parent.parents]):
+        if folder.is_relative_to(root) and folder != root:
+            private.private_dir(folder, root)
+    if not private.inside(copy.parent, root):
+        raise private.PrivateError(f"{copy}: outside the workspace {root}")
     private.replace(copy, doc.text().encode("utf-8"))
     return copy

@@ -137,7 +137,7 @@ def test_an_unreadable_disk_version_is_a_conflict(doc: Document) -> None:
 def test_keep_both_writes_a_private_copy_inside_the_workspace(doc: Document,
                                                               tmp_path: Path) -> None:
     edit_motion(doc, 0, "ladle")
-    copy = keep_both(doc, "20261216-011226", tmp_path)
+    copy = keep_both(doc, conflict_copy_path(doc.path, "20261216-011226"), tmp_path)
     assert copy == tmp_path / ".foon" / "conflicts" / "0001-soup.mine-20261216-011226.txt"
     assert copy.read_text() == subgraph("ladle", "stir", "heat")
     assert doc.path.read_text() == subgraph("pour", "stir", "heat")  # theirs untouched
@@ -147,5 +147,5 @@ def test_keep_both_writes_a_private_copy_inside_the_workspace(doc: Document,
     (tmp_path / ".foon" / "conflicts").rename(tmp_path / "old-conflicts")
     (tmp_path / ".foon" / "conflicts").symlink_to(elsewhere)
     with pytest.raises(PrivateError, match="outside the workspace"):
-        keep_both(doc, "2", tmp_path)
+        keep_both(doc, conflict_copy_path(doc.path, "2"), tmp_path)
     assert list(elsewhere.iterdir()) == []
