@@ -22,13 +22,10 @@ from collections import deque
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
+from .names import ALGORITHMS, GREEDY, PAPER  # noqa: F401  (re-exported)
 from .prepared import INF, PreparedFoon
 
 Queued = list[tuple[int, ...]]  # per unit, its queued inputs (PreparedFoon.queued)
-
-GREEDY = ("bfs", "gbfs-success", "gbfs-inputs")
-PAPER = ("bfs", "ids", "gbfs-success", "gbfs-inputs")  # the paper's four (Tables 2 and 3)
-ALGORITHMS = (*PAPER, "optimal")  # optimal: see foon_tui.search.optimal
 
 
 @dataclass(slots=True)

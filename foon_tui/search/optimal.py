@@ -40,9 +40,9 @@ from .algorithms import strong_components
 from .closure import Subgraph, backward, closure, within_size
 from .executable import run_order, tree_within
 from .heuristic import cheapest, shallowest, tree_of
+from .names import OBJECTIVES
 from .prepared import Kitchen, PreparedFoon
 
-OBJECTIVES = ("units", "success", "lex")
 DEFAULT_TIME_LIMIT = 10.0  # seconds, for the CLI
 INTERACTIVE_TIME_LIMIT = 0.2  # the TUI's search pane
 TOLERANCE = 1e-9

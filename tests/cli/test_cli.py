@@ -51,3 +51,23 @@ def test_module_entry_point_runs():
     proc = subprocess.run([sys.executable, "-m", "foon_tui", "--version"], check=False,
                           capture_output=True, text=True)
     assert proc.returncode == 0 and proc.stdout.startswith("foon-tui ")
+
+
+def _run(code: str) -> list[str]:
+    proc = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True,
+                          text=True)
+    assert proc.returncode == 0, proc.stderr
+    return proc.stdout.split()
+
+
+def test_the_parser_needs_only_the_names_of_the_algorithms():
+    # One ALGORITHMS list (foon_tui.search.names), read without loading the search.
+    assert _run("import sys; import foon_tui.cli.dispatch as c; c.build_parser(); "
+                "from foon_tui.search import ALGORITHMS, OBJECTIVES; "
+                "print(sorted(m for m in sys.modules if m.startswith('foon_tui.search')), "
+                "'pydantic' in sys.modules)") == ["['foon_tui.search',", "'foon_tui.search.names']",
+                                                  "False"]
+    assert _run("from foon_tui.search import ALGORITHMS, search; "
+                "from foon_tui.search.algorithms import ALGORITHMS as A; "
+                "from foon_tui.search.retrieve import search as s; "
+                "print(A is ALGORITHMS, s is search)") == ["True", "True"]

@@ -30,7 +30,7 @@ NOT_EXECUTABLE = "✗"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search import ALGORITHMS, OBJECTIVES
+    from ...search.names import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(sub, "compare", help="compare retrieval algorithms over a list of goals",

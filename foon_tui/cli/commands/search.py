@@ -44,7 +44,7 @@ exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search import ALGORITHMS, OBJECTIVES
+    from ...search.names import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(sub, "search", help="retrieve a task tree for a goal",
