@@ -20,13 +20,14 @@ from collections.abc import Iterator
 
 from .errors import EXIT_USAGE, FoonError
 from .limits import MAX_ID_DIGITS
-from .model import FunctionalUnit, Subgraph
+from .model import FunctionalUnit, Motion, ObjectNode, State, Subgraph
 
 _ESCAPES = {"\t": "\\t", "\n": "\\n", "\r": "\\r"}
 _UNESCAPES = {"t": "\t", "n": "\n", "r": "\r", "\\": "\\"}
 # One pass over the text finds any of them (no backtracking: a plain alternation).
 _UNSAFE = re.compile("[\x00-\x1f\x7f\x85\u2028\u2029]|//")
-_STRUCTURAL = re.compile("[\t\n\r]")
+_STRUCTURAL = re.compile("[\t\n]")
+_ID_LIMIT = 10 ** MAX_ID_DIGITS
 
 
 class UnsafeText(FoonError):
@@ -40,8 +41,8 @@ def name_problem(text: str, *, strict: bool = True) -> str | None:
     """Why ``text`` cannot be a label, state or item in FOON text, or None.
 
     Validation is ``strict``: no control characters and no ``//`` either. The writer
-    refuses only what would change the file's lines or fields (tab, LF, CR), so a file
-    that was read can always be written back.
+    refuses only what would change the lines or fields it writes (tab, LF), and only in
+    the lines it writes anew: a line read from a file is written back as it was.
     """
     if not (_UNSAFE if strict else _STRUCTURAL).search(text):
         return None
@@ -67,18 +68,51 @@ def unit_names(u: FunctionalUnit) -> Iterator[tuple[str, str]]:
     """(what, text) for every name a unit writes: labels, states, items, categories."""
     for side, objects in (("input", u.inputs), ("output", u.outputs)):
         for o in objects:
-            yield f"{side} object label", o.label
-            if o.category is not None:
-                yield f"{side} object category", o.category
-            for s in o.states:
-                yield f"state of '{o.label}'", s.label
-                for item in (s.related or ()) + (s.ingredients or ()):
-                    yield f"item of state '{s.label}'", item
+            yield from node_names(o, f"{side} object")
     if u.motion is not None:
-        yield "motion label", u.motion.label
-        for span in u.motion.spans:
+        yield from node_names(u.motion)
+
+
+def node_names(node: ObjectNode | State | Motion, what: str = "", *,
+               states: bool = True) -> Iterator[tuple[str, str]]:
+    """(what, text) for the names one node's line (and, for an object with ``states``,
+    its S lines) holds."""
+    if isinstance(node, ObjectNode):
+        yield f"{what} label".strip(), node.label
+        if node.category is not None:
+            yield f"{what} category".strip(), node.category
+        for s in node.states if states else ():
+            yield from _state_names(s, node.label)
+    elif isinstance(node, State):
+        yield from _state_names(node, "")
+    else:
+        yield "motion label", node.label
+        for span in node.spans:
             yield "motion time", span.start.text
             yield "motion time", span.end.text
+
+
+def _state_names(s: State, owner: str) -> Iterator[tuple[str, str]]:
+    yield (f"state of '{owner}'" if owner else "state"), s.label
+    for item in (s.related or ()) + (s.ingredients or ()):
+        yield f"item of state '{s.label}'", item
+
+
+def line_problem_of(node: ObjectNode | State | Motion) -> str | None:
+    """Why a line written anew for ``node`` would not say what the node says (a tab or a
+    line break in one of its names; an object's S lines are asked apart), or None."""
+    if isinstance(node, ObjectNode):
+        texts = [node.label, node.category or ""]
+    elif isinstance(node, State):
+        texts = [node.label, *(node.related or ()), *(node.ingredients or ())]
+    else:
+        texts = [node.label, *(t for s in node.spans for t in (s.start.text, s.end.text))]
+    if not _STRUCTURAL.search(" ".join(texts)):  # nearly always: one search
+        return None
+    for what, text in node_names(node, states=False):
+        if name_problem(text, strict=False):
+            return f"{what} {shorten(text)!r} holds a tab or a line break"
+    return None
 
 
 def unit_ids(u: FunctionalUnit) -> Iterator[int]:
@@ -99,15 +133,15 @@ def raw_lines(u: FunctionalUnit) -> Iterator[str]:
         yield u.motion.raw
 
 
-def subgraph_problems(sub: Subgraph, *, strict: bool = True
+def subgraph_problems(sub: Subgraph, *, names: bool = True, strict: bool = True
                       ) -> Iterator[tuple[int | None, str]]:
     """(unit index or None, message) for everything in ``sub`` that cannot be written
-    safely as FOON text: unsafe names, raw lines or headers of more than one line,
-    layout lines that are not blank or ``//``."""
-    if _all_clear(sub, strict):
+    safely as FOON text: unsafe names (unless not ``names``), ids out of range, raw lines
+    or headers of more than one line, layout lines that are not blank or ``//``."""
+    if _all_clear(sub, strict, names):
         return
     for i, u in enumerate(sub.units):
-        for what, text in unit_names(u):
+        for what, text in unit_names(u) if names else ():
             problem = name_problem(text, strict=strict)
             if problem:
                 yield i, f"{what} {shorten(text)!r} contains {problem}"
@@ -126,9 +160,10 @@ def subgraph_problems(sub: Subgraph, *, strict: bool = True
             yield None, f"layout line {shorten(tok)!r} must be '#', 'U', '//' or blank"
 
 
-def _all_clear(sub: Subgraph, strict: bool) -> bool:
+def _all_clear(sub: Subgraph, strict: bool, check_names: bool = True) -> bool:
     """True when nothing in ``sub`` can be a problem: one regex search over every name
-    (each shared node once), joined by spaces, which no pattern matches or spans."""
+    (each shared node once), joined by spaces, which no pattern matches or spans; ids
+    in range."""
     names: list[str] = []
     raws: list[str] = []
     add, add_raw = names.append, raws.append
@@ -153,7 +188,10 @@ def _all_clear(sub: Subgraph, strict: bool) -> bool:
             add(u.motion.label)
             if u.motion.raw is not None:
                 add_raw(u.motion.raw)
-    if (_UNSAFE if strict else _STRUCTURAL).search(" ".join(names)) or "\n" in "".join(raws):
+    if check_names and (_UNSAFE if strict else _STRUCTURAL).search(" ".join(names)):
+        return False
+    if "\n" in "".join(raws) or not all(0 <= i < _ID_LIMIT for u in sub.units
+                                        for i in unit_ids(u)):
         return False
     return not any(line_problem(h.text) or not h.text.lstrip().startswith("#")
                    for h in sub.headers) and all(
@@ -161,8 +199,10 @@ def _all_clear(sub: Subgraph, strict: bool) -> bool:
 
 
 def check_writable(sub: Subgraph) -> None:
-    """Raise :class:`UnsafeText` for the first thing that cannot be written safely."""
-    for i, message in subgraph_problems(sub, strict=False):
+    """Raise :class:`UnsafeText` for the first header, layout line, raw line or id that
+    cannot be written safely (names are checked as their lines are written, see
+    :func:`line_problem_of`)."""
+    for i, message in subgraph_problems(sub, names=False):
         where = f"unit {i + 1}: " if i is not None else ""
         raise UnsafeText(f"refusing to write FOON text: {where}{message}")
 

@@ -9,7 +9,7 @@ canonical form.
 from __future__ import annotations
 
 from .model import Dialect, FunctionalUnit, Motion, ObjectNode, State, Subgraph
-from .names import check_writable, escape_field, unescape_field
+from .names import UnsafeText, check_writable, escape_field, line_problem_of, unescape_field
 
 __all__ = ["escape_field", "unescape_field", "write_lines", "write_text"]
 
@@ -98,9 +98,15 @@ def _motion_fields(m: Motion) -> tuple:
 
 def _line(node, canonical: str, dialect: Dialect) -> str:
     raw = node.raw
-    if raw is not None and _same(node, raw, canonical, dialect):
+    one_line = raw is not None and "\n" not in raw
+    if one_line and _same(node, raw, canonical, dialect):
         return raw
-    return canonical
+    problem = line_problem_of(node)
+    if problem is None:
+        return canonical
+    if one_line:  # a line read from a file is one line whatever it holds: keep it as written
+        return raw
+    raise UnsafeText(f"refusing to write FOON text: {problem}")
 
 
 def render_object(o: ObjectNode, dialect: Dialect) -> list[str]:
