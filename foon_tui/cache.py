@@ -25,8 +25,10 @@ import orjson
 
 from . import __version__
 from .diagnostics import Diagnostic
+from .errors import FoonError
 from .files import expand_paths, load
 from .index import UniversalIndex
+from .limits import read_input
 from .model import (
     FunctionalUnit,
     Header,
@@ -86,9 +88,9 @@ def load_cached(paths: Iterable[str | Path], *, use_cache: bool = True,
         return load(paths)
     files, missing = expand_paths(paths)
     files = sorted(set(files), key=str)
-    try:
-        blobs = [f.read_bytes() for f in files]
-    except OSError:  # the parser reports it the usual way
+    try:  # as the parser reads them: a FIFO or an oversized file is refused, never read
+        blobs = [read_input(f) for f in files]
+    except (OSError, FoonError):  # the parser reports it the usual way
         return load(paths)
     key = entry_key(files, blobs)
     try:
