@@ -11,7 +11,7 @@ producing (``PreparedFoon.unit_makes``: outputs with states, ingredients or a co
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 
 Queued = Sequence[tuple[int, ...]]
 
@@ -73,16 +73,24 @@ def tree_within(units: Iterable[int], goal: int, kitchen: Collection[int], queue
     for u in order:
         for o in makes[u]:
             first.setdefault(o, u)
-    keep: set[int] = set()
+    keep = set(tree_from(goal, first.__getitem__, kitchen, queued))
+    return [u for u in order if u in keep]
+
+
+def tree_from(goal: int, maker: Callable[[int], int], kitchen: Collection[int],
+              queued: Queued) -> list[int]:
+    """The units reached from the goal when each object needed is made by ``maker(o)``,
+    each unit once, parents before children."""
+    units: dict[int, None] = {}
     stack = [goal]
     seen = {goal}
     while stack:
-        u = first[stack.pop()]
-        if u in keep:
+        u = maker(stack.pop())
+        if u in units:
             continue
-        keep.add(u)
+        units[u] = None
         for i in queued[u]:
             if i not in kitchen and i not in seen:
                 seen.add(i)
                 stack.append(i)
-    return [u for u in order if u in keep]
+    return list(units)

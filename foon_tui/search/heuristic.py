@@ -20,6 +20,8 @@ from __future__ import annotations
 import heapq
 from collections.abc import Collection, Sequence
 
+from .executable import tree_from
+
 Queued = Sequence[tuple[int, ...]]
 
 
@@ -72,21 +74,11 @@ def shallowest(producers: Sequence[Sequence[int]], goal: int, kitchen: Collectio
         return []
     if goal >= len(bound) or bound[goal] >= 1 << 30:
         return None
-    units: dict[int, None] = {}
-    stack = [goal]
-    seen = {goal}
-    while stack:
-        o = stack.pop()
-        level = bound[o] - 1
-        u = next(u for u in producers[o] if need[u] == level)
-        if u in units:
-            continue
-        units[u] = None
-        for i in queued[u]:
-            if i not in kitchen and i not in seen:
-                seen.add(i)
-                stack.append(i)
-    return list(units)
+
+    def maker(o: int) -> int:
+        return next(u for u in producers[o] if need[u] == bound[o] - 1)
+
+    return tree_from(goal, maker, kitchen, queued)
 
 
 def tree_of(goal: int, via: dict[int, int], kitchen: Collection[int],
@@ -96,16 +88,4 @@ def tree_of(goal: int, via: dict[int, int], kitchen: Collection[int],
         return []
     if goal not in via:
         return None
-    units: dict[int, None] = {}
-    stack = [goal]
-    seen = {goal}
-    while stack:
-        u = via[stack.pop()]
-        if u in units:
-            continue
-        units[u] = None
-        for i in queued[u]:
-            if i not in kitchen and i not in seen:
-                seen.add(i)
-                stack.append(i)
-    return list(units)
+    return tree_from(goal, via.__getitem__, kitchen, queued)

@@ -10,16 +10,7 @@ from pathlib import Path
 import pytest
 
 from foon_tui.cli.dispatch import main
-from tests.cli.test_search_cli import FOON, KITCHEN, SOUP
-
-
-@pytest.fixture()
-def foon_dir(tmp_path: Path) -> Path:
-    (tmp_path / "universal.txt").write_text(FOON)
-    (tmp_path / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (tmp_path / "utensils.txt").write_text("pot\nbowl\n")
-    (tmp_path / "motion.txt").write_text("boil\t0.9\nheat\t0.8\nturn on\t0.95\npour\t0.7\n")
-    return tmp_path
+from tests.cli.test_search_cli import KITCHEN, SOUP
 
 
 def run(capsys, foon_dir, *argv) -> tuple[int, str, str]:

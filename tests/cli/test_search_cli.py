@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
@@ -78,15 +77,6 @@ CONTRACT = {"goal", "algorithm", "found", "executable", "units", "unit_count", "
 UNIT_KEYS = {"motion", "success_rate", "inputs", "outputs", "source"}
 OBJ_KEYS = {"label", "states", "ingredients", "container"}
 SOUP = ["--goal", "soup", "--state", "cooked", "--container", "pot"]
-
-
-@pytest.fixture()
-def foon_dir(tmp_path: Path) -> Path:
-    (tmp_path / "universal.txt").write_text(FOON)
-    (tmp_path / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (tmp_path / "utensils.txt").write_text("pot\nbowl\n")
-    (tmp_path / "motion.txt").write_text("boil\t0.9\nheat\t0.8\nturn on\t0.95\npour\t0.7\n")
-    return tmp_path
 
 
 def run(capsys, *argv) -> tuple[int, str, str]:
