@@ -17,12 +17,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..diagnostics import Diagnostic
-from .document import (Document, Fingerprint, IdAllocator, changed_on_disk, combine_ids,
-                       file_ids)
-from .editing import DraftCheck, UnitDraft, check_draft
 from ..index import UniversalIndex
 from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
 from ..parse import ParseResult, parse_text, read_file, reading_of
+from .document import Document, Fingerprint, IdAllocator, changed_on_disk, combine_ids, file_ids
+from .editing import DraftCheck, UnitDraft, check_draft
 from .workspace import Workspace, input_problem
 
 
@@ -490,15 +489,32 @@ class Session:
 
         ``only``: search that file's units (and the kitchen) instead of the universal FOON.
         """
-        from ..search import Kitchen, search
+        from ..search import search
         from ..search.optimal import INTERACTIVE_TIME_LIMIT
 
         with self.lock:
-            k = self._kitchen_cache.get(kitchen) if hasattr(self, "_kitchen_cache") else None
-            if k is None:
-                if not hasattr(self, "_kitchen_cache"):
-                    self._kitchen_cache = {}
-                k = self._kitchen_cache[kitchen] = Kitchen(self.kitchen(kitchen or ""))
-            foon = self.index if only is None else self.file_foon(only)
+            foon, k = self._search_inputs(kitchen, only)
             return search(foon, goal, k, self.utensils, self.rates, algorithm,
                           time_limit=INTERACTIVE_TIME_LIMIT)
+
+    def suggest_items(self, goal, kitchen: str | None, *, only: Document | None = None):
+        """The shopping list for a goal the kitchen cannot make (in a worker thread): the
+        result's ``extra_items`` and the tree they allow (``foon search --suggest-items``)."""
+        from ..search import suggest_items
+        from ..search.optimal import INTERACTIVE_TIME_LIMIT
+
+        with self.lock:
+            foon, k = self._search_inputs(kitchen, only)
+            return suggest_items(foon, goal, k, self.utensils, self.rates,
+                                 time_limit=INTERACTIVE_TIME_LIMIT)
+
+    def _search_inputs(self, kitchen: str | None, only: Document | None):
+        """(the FOON to search, the Kitchen), the kitchen kept per name."""
+        from ..search import Kitchen
+
+        k = self._kitchen_cache.get(kitchen) if hasattr(self, "_kitchen_cache") else None
+        if k is None:
+            if not hasattr(self, "_kitchen_cache"):
+                self._kitchen_cache = {}
+            k = self._kitchen_cache[kitchen] = Kitchen(self.kitchen(kitchen or ""))
+        return (self.index if only is None else self.file_foon(only)), k

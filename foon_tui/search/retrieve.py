@@ -211,10 +211,10 @@ def _optimal(p: PreparedFoon, goal, kitchen, utensils, rates, started: float,
         return [inp.unknown_goal(p, "optimal", started, objective=objective, optimal=True,
                                  objective_value=0.0 if found else None,
                                  lower_bound=0.0 if found else None, gap=0.0 if found else None)]
-    limit = optimal.DEFAULT_TIME_LIMIT if time_limit is None else time_limit
+    limit = _time_left(started, time_limit)
     called = time.perf_counter()
     ans = optimal.optimal_trees(p, inp.g, inp.kitchen, inp.utensils, inp.table, objective,
-                                limit - (called - started), count)
+                                limit, count)
     first = None if ans.first_seconds is None else called - started + ans.first_seconds
     if not ans.trees:
         missing = algorithms.blockers(p, inp.g, inp.k, inp.queued, inp.bounds(p)[0])
@@ -244,9 +244,7 @@ def _shopping(p: PreparedFoon, goal, kitchen, utensils, rates, started: float,
                                 objective_value=0.0 if found else 1.0,
                                 lower_bound=0.0 if found else 1.0, gap=0.0,
                                 extra_items=[] if found else [Obj.of_identity(inp.ident)])
-    limit = optimal.DEFAULT_TIME_LIMIT if time_limit is None else time_limit
-    shop = shopping_list(p, inp.g, inp.kitchen, inp.utensils,
-                         limit - (time.perf_counter() - started))
+    shop = shopping_list(p, inp.g, inp.kitchen, inp.utensils, _time_left(started, time_limit))
     pres = _presenter(p, inp.table)
     if shop.units is None:
         missing = algorithms.blockers(p, inp.g, inp.k, inp.queued, inp.bounds(p)[0])
@@ -260,6 +258,16 @@ def _shopping(p: PreparedFoon, goal, kitchen, utensils, rates, started: float,
                     lower_bound=_finite(shop.lower_bound),
                     gap=_gap(shop.value, shop.lower_bound, shop.optimal),
                     extra_items=[pres.obj(o) for o in shop.items])
+
+
+def _time_left(started: float, time_limit: float | None) -> float:
+    """What is left of the time limit; loading the solver (once per process) is not
+    counted."""
+    from .solver import preload
+
+    loading = preload()
+    limit = optimal.DEFAULT_TIME_LIMIT if time_limit is None else time_limit
+    return limit - (time.perf_counter() - started - loading)
 
 
 def _raw_of(p: PreparedFoon, units: list[int], expanded: int) -> algorithms.RawTree:

@@ -58,6 +58,19 @@ def new_highs():
         return h
 
 
+def preload() -> float:
+    """Import HiGHS and make its first instance now; the seconds that took (0 once done).
+
+    Searches leave this out of their time limit: it is paid once per process."""
+    if _banner_done:
+        return 0.0
+    import time
+
+    started = time.perf_counter()
+    new_highs()
+    return time.perf_counter() - started
+
+
 class HighsProgram:
     """Minimise ``cost · x`` over binary ``x`` with ``lower`` bounds (1 fixes a variable on)."""
 
