@@ -105,10 +105,10 @@ async def keystrokes(root: Path, n: int) -> None:
         async with app.run_test(size=(160, 48)) as pilot:
             await app.workers.wait_for_complete()
             await pilot.pause()
-            app.open_path(root / "subgraphs" / "scrambled_eggs.txt")
+            app.main_screen.open_path(root / "subgraphs" / "scrambled_eggs.txt")
             await pilot.pause()
             await app.workers.wait_for_complete()
-            ed = app.editor
+            ed = app.main_screen.editor
             await ed.load_unit(2)
             field = ed._field(("in", 0, None, "label"))
             app.screen.set_focus(field)
@@ -130,7 +130,7 @@ async def keystrokes(root: Path, n: int) -> None:
                 painted.append((stamps["painted"] - t0) * 1000)
             for _ in range(50):
                 t0 = time.perf_counter()
-                app.session.check(app.doc, ed.draft, ed.index)
+                app.session.check(app.main_screen.doc, ed.draft, ed.index)
                 checks.append((time.perf_counter() - t0) * 1000)
     finally:
         UnitEditor.revalidate = original

@@ -7,13 +7,12 @@ from the same lists, so a remapped key shows everywhere.
 
 Editor keys are ``alt`` chords with priority: they must work while the cursor is
 in a text field, where plain letters are typed. Global keys are ``ctrl`` chords
-and function keys, which text fields do not use. Other panes (the video pane)
-add their own groups with :func:`register`.
+and function keys, which text fields do not use.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from textual.binding import Binding
 
@@ -170,6 +169,13 @@ VIDEO: list[KeySpec] = [
 ]
 
 
+# The App keys the app itself binds, so that they work over every screen and dialog.
+GLOBAL: list[KeySpec] = [s for s in APP if s.action in ("quit", "help")]
+# The annotate screen binds all of APP, in order (the footer lists them so): its own
+# actions, and the global ones sent on to the app.
+WORK: list[KeySpec] = [replace(s, action=f"app.{s.action}") if s in GLOBAL else s
+                       for s in APP]
+
 GROUPS: dict[str, list[KeySpec]] = {
     "App": APP,
     "Editor": EDITOR,
@@ -179,13 +185,6 @@ GROUPS: dict[str, list[KeySpec]] = {
 }
 
 
-def register(group: str, specs: list[KeySpec]) -> None:
-    """Add a pane's keys (e.g. the video pane's) to the help screen and palette."""
-    GROUPS.setdefault(group, [])
-    known = {s.id for s in GROUPS[group]}
-    GROUPS[group].extend(s for s in specs if s.id not in known)
-
-
 def bindings(specs: list[KeySpec]) -> list[Binding]:
     return [Binding(s.keys, s.action, s.description, show=s.show, priority=s.priority,
                     id=s.id, tooltip=s.help) for s in specs]
@@ -193,13 +192,6 @@ def bindings(specs: list[KeySpec]) -> list[Binding]:
 
 def all_specs() -> list[tuple[str, KeySpec]]:
     return [(group, s) for group, specs in GROUPS.items() for s in specs]
-
-
-def spec(binding_id: str) -> KeySpec | None:
-    for _, s in all_specs():
-        if s.id == binding_id:
-            return s
-    return None
 
 
 def check_keymap(keys: dict[str, str]) -> tuple[dict[str, str], list[str]]:

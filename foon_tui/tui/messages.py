@@ -1,40 +1,168 @@
-"""Messages that panes post up to the app, which owns the session and the documents."""
+"""Messages posted up: widgets say what they want done, workers say what they found.
+
+The :class:`~foon_tui.tui.screens.annotate.AnnotateScreen` owns the session and the
+documents and handles them; no widget reaches for the app or the screen. A message
+with fields is a dataclass, as Textual allows (``eq=False``: events, not values).
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
 from textual.message import Message
+from textual.widget import Widget
 
 from ..model import FunctionalUnit
 
 
-class UnitHighlighted(Message):
-    """The cursor of the unit list moved to unit ``index`` of the open file."""
-
-    def __init__(self, index: int | None) -> None:
-        super().__init__()
-        self.index = index
+# --- from widgets ----------------------------------------------------------------
 
 
-class EditUnit(Message):
-    """Load unit ``index`` of the open file into the editor."""
+@dataclass(eq=False)
+class UnitMessage(Message):
+    """About unit ``index`` of the open file."""
 
-    def __init__(self, index: int) -> None:
-        super().__init__()
-        self.index = index
+    index: int
+
+
+class UnitHighlighted(UnitMessage):
+    """The cursor of the unit list moved to this unit."""
+
+
+class EditUnit(UnitMessage):
+    """Load this unit into the editor."""
+
+
+class DeleteUnit(UnitMessage):
+    """Delete this unit (undoable)."""
+
+
+@dataclass(eq=False)
+class MoveUnit(UnitMessage):
+    """Move this unit by ``delta`` places."""
+
+    delta: int
 
 
 class DraftChanged(Message):
-    """The editor's draft changed (a keystroke); the app journals it."""
+    """The editor's draft changed (a keystroke); the screen journals it."""
 
 
+class DirtyChanged(Message):
+    """The editor loaded or rebuilt its unit: whether edits are unsaved may differ."""
+
+
+@dataclass(eq=False)
 class ShowProvenance(Message):
     """Show where ``unit`` came from in the universal pane (a search step, a unit)."""
 
-    def __init__(self, unit: FunctionalUnit | None, title: str = "") -> None:
-        super().__init__()
-        self.unit = unit
-        self.title = title
+    unit: FunctionalUnit | None
+    title: str = ""
 
 
 class SearchRequested(Message):
-    """The search pane asks the app to run its search in a worker."""
+    """The search pane asks for its search to be run in a worker."""
+
+
+@dataclass(eq=False)
+class TogglePane(Message):
+    """Show or hide pane ``name`` of the screen ('units', 'side', 'raw', 'video'); with
+    ``focus``, show it if hidden and focus that widget."""
+
+    name: str
+    focus: Widget | None = None
+
+
+@dataclass(eq=False)
+class PickFile(Message):
+    """Let the user pick one of ``files`` (or type a path); ``chosen`` gets the answer."""
+
+    title: str
+    files: list[Path]
+    root: Path
+    current: Path | None
+    chosen: Callable[[Path | None], Any]
+
+
+# --- from workers ----------------------------------------------------------------
+
+
+@dataclass(eq=False)
+class Loaded(Message):
+    """The workspace is loaded (``report``: a LoadReport); ``pending``: journal entries
+    of edits never saved, which the app offers to restore."""
+
+    report: Any
+    pending: list
+
+
+@dataclass(eq=False)
+class Failed(Message):
+    """Something could not be done; ``text`` says why, in one line."""
+
+    text: str
+
+
+class LoadFailed(Failed):
+    """The workspace could not be loaded."""
+
+
+@dataclass(eq=False)
+class DocumentMessage(Message):
+    """About ``doc``, a Document of the session."""
+
+    doc: Any
+
+
+class Opened(DocumentMessage):
+    """A worker read a subgraph file: show it."""
+
+
+@dataclass(eq=False)
+class FileChecked(DocumentMessage):
+    """A huge file was checked off the UI thread: its parse ``result`` and ``diagnostics``."""
+
+    result: Any
+    diagnostics: list
+    keep: int | None
+
+
+@dataclass(eq=False)
+class Saved(DocumentMessage):
+    """The file was written and merged (``report``: a SaveReport)."""
+
+    report: Any
+
+
+@dataclass(eq=False)
+class SaveFailed(DocumentMessage):
+    """The file was not written: ``error`` says why, or is None for a conflict on disk."""
+
+    error: Exception | None
+
+
+class AllSaved(Message):
+    """Every modified file was saved (the quit dialog's Save and quit)."""
+
+
+@dataclass(eq=False)
+class Reloaded(DocumentMessage):
+    """The file was read again from disk; ``note`` is what to tell the user, ``error``
+    why it could not be (a keep-both copy that was not written)."""
+
+    note: str = ""
+    error: str = ""
+
+
+@dataclass(eq=False)
+class SearchDone(Message):
+    """A search finished (``result``: a SearchResult)."""
+
+    result: Any
+
+
+class SearchFailed(Failed):
+    """A search could not run: an unknown or ambiguous goal, or a bug."""

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import pytest
-
 from foon_tui.annotate.document import Document, IdAllocator
 from foon_tui.annotate.editing import (
     ObjectDraft,
@@ -16,7 +14,6 @@ from foon_tui.annotate.editing import (
 )
 from foon_tui.parse import parse_text, reading_of
 from foon_tui.validate import ValidationContext, validate
-from foon_tui.tui.widgets.editor.completion import rank
 from foon_tui.write import write_text
 
 FILE = ("# Source:\tv.mp4\n//\nO1\tbowl\t0\nS1\tempty\nO2\tegg\t1\nS2\twhole\n"
@@ -108,19 +105,6 @@ def test_writing_the_checked_unit_back_is_what_was_checked():
     c = check(d, 0)
     text = write_text(s.with_unit(0, c.unit))
     assert "S5\tin\t[bowl ,  cup]" in text.splitlines()
-
-
-@pytest.mark.parametrize("query, first", [
-    ("", "egg"), ("e", "egg"), ("bo", "bow tie"), ("pan", "pancake"), ("fry", "frying pan"),
-    ("fyring", "frying pan"),
-])
-def test_rank_is_fuzzy_and_most_frequent_first(query, first):
-    counts = {"egg": 30, "eggplant": 2, "bowl": 20, "bow tie": 25, "frying pan": 5,
-              "pancake": 1}
-    assert rank(query, counts)[0] == first
-    assert rank("bo", counts)[:2] == ["bow tie", "bowl"]  # both prefixes: by frequency
-    assert rank("pan", counts)[:2] == ["pancake", "frying pan"]  # prefix, then a word's
-    assert rank("e", counts, first=["eggplant"])[0] == "eggplant"
 
 
 def test_draft_lines_skip_blank_rows():

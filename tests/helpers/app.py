@@ -5,8 +5,8 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from foon_tui.tui.app import FoonApp, make_app
 from foon_tui.annotate.workspace import data_dir, open_workspace
+from foon_tui.tui.app import FoonApp, make_app
 
 DEMO = data_dir() / "demo"
 

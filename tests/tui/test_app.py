@@ -30,13 +30,13 @@ async def open_file(pilot, name: str) -> None:
     await pilot.pause()
     await pilot.press(*name, "enter")
     await settle(pilot)
-    assert name in pilot.app.doc.display
+    assert name in pilot.app.main_screen.doc.display
 
 
 async def type_in(pilot, path: tuple, text: str) -> None:
     """Focus an editor field and put ``text`` in it, as a paste would (the same
     Input.Changed path as typing, without a round trip per character)."""
-    field = pilot.app.editor._field(path)
+    field = pilot.app.main_screen.editor._field(path)
     assert field is not None, path
     field.focus()
     await pilot.press("ctrl+u")
@@ -48,7 +48,7 @@ async def chain_garnish(pilot) -> None:
     """After the last unit of scrambled_eggs.txt: sprinkle chives on the eggs."""
     app = pilot.app
     await open_file(pilot, "scrambled")
-    app.units_pane.units_list.focus()
+    app.main_screen.units_pane.units_list.focus()
     await pilot.press("end")
     await pilot.pause()
     await pilot.press("alt+p")  # from the previous unit's outputs
@@ -59,7 +59,7 @@ async def chain_garnish(pilot) -> None:
     assert app.query_one("#suggestions").current() == "sprinkle"
     await pilot.press("tab")  # take the suggestion
     await pilot.pause()
-    assert app.editor.draft.motion == "sprinkle"
+    assert app.main_screen.editor.draft.motion == "sprinkle"
     await type_in(pilot, ("motion", "start"), "2:28")
     await type_in(pilot, ("motion", "end"), "2:35")
     await pilot.press("alt+i")  # a second input
@@ -67,7 +67,7 @@ async def chain_garnish(pilot) -> None:
     assert app.focused.path == ("in", 1, None, "label")
     await type_in(pilot, ("in", 1, None, "label"), "chives")
     await type_in(pilot, ("in", 1, 0, "state"), "chopped")
-    out = app.editor.draft.outputs
+    out = app.main_screen.editor.draft.outputs
     assert len(out) == 1 and out[0].blank
     await type_in(pilot, ("out", 0, None, "label"), "")
     await pilot.press(*"eg")
@@ -82,7 +82,7 @@ async def chain_garnish(pilot) -> None:
     await type_in(pilot, ("out", 0, 1, "relation"), "")
     await pilot.press(*"[pla", "tab")  # completes the object inside the brackets
     await pilot.pause()
-    assert app.editor.draft.outputs[0].states[1].relation == "[plate]"
+    assert app.main_screen.editor.draft.outputs[0].states[1].relation == "[plate]"
     await pilot.press("alt+s")
     await settle(pilot)
     await type_in(pilot, ("out", 0, 2, "state"), "garnished")
@@ -94,16 +94,16 @@ async def test_open_workspace_shows_units_universal_and_kitchens(tmp_path):
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
         assert app.session.loaded
-        assert app.doc.display == "subgraphs/green_tea.txt"  # the first file
-        assert app.units_pane.units_list.option_count == 4
+        assert app.main_screen.doc.display == "subgraphs/green_tea.txt"  # the first file
+        assert app.main_screen.units_pane.units_list.option_count == 4
         assert len(app.session.index) == 19  # 20 units read, one in two files
         counts = str(app.query_one("#counts").render())
         assert "19 units" in counts and "base: universal/pantry.txt + 3 subgraph files" in counts
-        assert app.search_pane.kitchen == "kitchen.json"
+        assert app.main_screen.search_pane.kitchen == "kitchen.json"
         title = str(app.query_one("#title-bar").render())
         assert "demo" in title and "green_tea.txt" in title
         # the steep unit has a FOON301 warning: its marker is in the list
-        assert "!" in str(app.units_pane.units_list.get_option_at_index(3).prompt)
+        assert "!" in str(app.main_screen.units_pane.units_list.get_option_at_index(3).prompt)
 
 
 async def test_demo_workspace_is_a_copy_and_says_so(tmp_path, monkeypatch):
@@ -117,7 +117,7 @@ async def test_demo_workspace_is_a_copy_and_says_so(tmp_path, monkeypatch):
     async with app.run_test(size=(80, 24)) as pilot:
         await settle(pilot)
         assert "DEMO workspace" in str(app.query_one("#title-bar").render())
-        assert app.doc is not None
+        assert app.main_screen.doc is not None
 
 
 async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_path):
@@ -130,17 +130,18 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         await chain_garnish(pilot)
         # a validation error, shown inline with its marker
         await type_in(pilot, ("motion", "end"), "2:3x")
-        diags = app.editor.check.diagnostics
+        diags = app.main_screen.editor.check.diagnostics
         assert [d.code for d in diags] == ["FOON401"]
-        assert "FOON401" in str(app.editor.query_one("#diagnostics").render())
-        motion_marker = next(m for m in app.editor.query(".marker") if m.role == ("motion",))
+        assert "FOON401" in str(app.main_screen.editor.query_one("#diagnostics").render())
+        motion_marker = next(m for m in app.main_screen.editor.query(".marker")
+                             if m.role == ("motion",))
         assert "-error" in motion_marker.classes
         await pilot.press("ctrl+s")  # refused: the unit has errors
         await settle(pilot)
         assert (root / EGGS).read_bytes() == before
         # fix it and save
         await type_in(pilot, ("motion", "end"), "2:35")
-        assert app.editor.check.diagnostics == []
+        assert app.main_screen.editor.check.diagnostics == []
         assert "-error" not in motion_marker.classes
         await pilot.press("ctrl+s")
         await settle(pilot)
@@ -157,7 +158,7 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         assert len(app.session.index) == 20
         assert "20 units" in str(app.query_one("#counts").render())
         assert "1 new to the universal FOON" in str(app.query_one("#merge-status").render())
-        assert not app.doc.dirty
+        assert not app.main_screen.doc.dirty
         assert not list((root / ".foon" / "journal").glob("*/*.jsonl"))
 
 
@@ -177,7 +178,7 @@ async def test_search_uses_the_unit_just_saved(tmp_path):
         assert app.query_one("#suggestions").current() == "egg (scrambled, garnished; in plate)"
         await pilot.press("enter", "enter")  # take it, then run
         await settle(pilot)
-        result = app.search_pane.result
+        result = app.main_screen.search_pane.result
         assert result is not None and result.found
         last = result.units[-1]
         assert last.motion == "sprinkle"
@@ -190,11 +191,11 @@ async def test_search_uses_the_unit_just_saved(tmp_path):
         await pilot.pause()
         assert f"{EGGS}:66" in str(app.query_one("#provenance").render())
         # another algorithm and a kitchen without eggs: nothing found, what is missing
-        app.search_pane.kitchen = "kitchens/breakfast-only.json"
-        app.search_pane.algorithm = "ids"
+        app.main_screen.search_pane.kitchen = "kitchens/breakfast-only.json"
+        app.main_screen.search_pane.algorithm = "ids"
         await pilot.press("f5")
         await settle(pilot)
-        result = app.search_pane.result
+        result = app.main_screen.search_pane.result
         assert not result.found and result.algorithm == "ids"
         assert "missing:" in str(app.query_one("#search-summary").render())
 
@@ -234,7 +235,7 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         # another annotator saves the file behind the app's back (same size, new bytes)
         path.write_bytes(theirs)
         os.utime(path, ns=(1, 1))
-        app.editor.load_unit(1)
+        app.main_screen.editor.load_unit(1)
         await settle(pilot)
         await type_in(pilot, ("motion", "end"), "1:31")
         await pilot.press("ctrl+s")
@@ -248,8 +249,8 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         assert len(copies) == 1
         mine = copies[0].read_text()
         assert "M12\tboil\t0:10\t1:31" in mine and "0:02\t0:09" in mine
-        assert "0:03\t0:09" in app.doc.text()  # the app now shows theirs
-        assert not app.doc.dirty
+        assert "0:03\t0:09" in app.main_screen.doc.text()  # the app now shows theirs
+        assert not app.main_screen.doc.dirty
         # both files are in the universal FOON
         assert app.session.display(copies[0]) in app.session.results
 
@@ -289,12 +290,12 @@ async def test_file_changed_on_disk_other_answers(tmp_path, answer):
         await settle(pilot)
         data = path.read_bytes()
         if answer == "reload":
-            assert data == theirs and not app.doc.dirty
-            assert "0:02\t0:09" in app.doc.text()
+            assert data == theirs and not app.main_screen.doc.dirty
+            assert "0:02\t0:09" in app.main_screen.doc.text()
         elif answer == "overwrite":
             assert b"M11\tfill\t0:02\t0:08" in data and b"git pull" not in data
         else:
-            assert data == theirs and app.doc.dirty
+            assert data == theirs and app.main_screen.doc.dirty
 
 
 async def test_disk_change_without_local_edits_reloads(tmp_path):
@@ -304,9 +305,9 @@ async def test_disk_change_without_local_edits_reloads(tmp_path):
         await settle(pilot)
         path = root / "subgraphs/green_tea.txt"
         path.write_bytes(path.read_bytes().replace(b"boil", b"heat"))
-        app._check_disk()
+        app.main_screen._check_disk()
         await settle(pilot)
-        assert "heat" in [u.motion.label for u in app.doc.units]
+        assert "heat" in [u.motion.label for u in app.main_screen.doc.units]
         assert "heat" in app.session.index.motions
 
 
@@ -334,11 +335,11 @@ async def test_kill_and_restore_from_the_journal(tmp_path):
         assert app2.screen.id == "restore-dialog"
         await pilot.press("enter")  # Restore has the focus
         await settle(pilot)
-        doc = app2.doc
+        doc = app2.main_screen.doc
         assert doc.display == EGGS and doc.dirty
         assert len(doc.units) == 7 and doc.units[6].motion.label == "sprinkle"
-        assert app2.editor.index == 6 and app2.editor.dirty
-        assert app2.editor.draft.start == "2:29"
+        assert app2.main_screen.editor.index == 6 and app2.main_screen.editor.dirty
+        assert app2.main_screen.editor.draft.start == "2:29"
         await pilot.press("ctrl+s")
         await settle(pilot)
         text = (root / EGGS).read_text()
@@ -351,7 +352,7 @@ async def test_discarding_the_journal_keeps_the_file(tmp_path):
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
-        app.units_pane.units_list.focus()
+        app.main_screen.units_pane.units_list.focus()
         await pilot.press("delete")
         await pilot.pause(0.4)
         app.exit()
@@ -361,7 +362,7 @@ async def test_discarding_the_journal_keeps_the_file(tmp_path):
         assert app2.screen.id == "restore-dialog"
         await pilot.click("#choice-discard")
         await settle(pilot)
-        assert len(app2.doc.units) == 4 and not app2.doc.dirty
+        assert len(app2.main_screen.doc.units) == 4 and not app2.main_screen.doc.dirty
         assert not list((root / ".foon" / "journal").glob("*/*.jsonl"))
 
 
@@ -370,10 +371,10 @@ async def test_undo_redo_delete_and_move(tmp_path):
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
-        ul = app.units_pane.units_list
+        ul = app.main_screen.units_pane.units_list
         ul.focus()
         def motions() -> list[str]:
-            return [u.motion.label for u in app.doc.units]
+            return [u.motion.label for u in app.main_screen.doc.units]
 
         assert motions() == ["fill", "boil", "pour", "steep"]
         await pilot.press("delete")
@@ -384,10 +385,10 @@ async def test_undo_redo_delete_and_move(tmp_path):
         assert motions() == ["pour", "boil", "steep"]
         await pilot.press("ctrl+z", "ctrl+z")
         await pilot.pause()
-        assert motions() == ["fill", "boil", "pour", "steep"] and not app.doc.dirty
+        assert motions() == ["fill", "boil", "pour", "steep"] and not app.main_screen.doc.dirty
         await pilot.press("ctrl+y")
         await pilot.pause()
-        assert motions() == ["boil", "pour", "steep"] and app.doc.dirty
+        assert motions() == ["boil", "pour", "steep"] and app.main_screen.doc.dirty
         await pilot.press("ctrl+s")
         await settle(pilot)
         assert "fill" not in (root / "subgraphs/green_tea.txt").read_text()
@@ -402,10 +403,11 @@ async def test_unparseable_file_opens_read_only_and_is_never_rewritten(tmp_path)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
         await open_file(pilot, "broken")
-        assert app.doc.read_only
-        assert "FOON101" in app.doc.read_only_reason
-        assert "FOON101" in [d.code for d in app.file_diagnostics]
-        assert all(f.disabled for f in app.editor.query("FieldInput") if f.path[0] != "motion"
+        assert app.main_screen.doc.read_only
+        assert "FOON101" in app.main_screen.doc.read_only_reason
+        assert "FOON101" in [d.code for d in app.main_screen.file_diagnostics]
+        assert all(f.disabled for f in app.main_screen.editor.query("FieldInput")
+                   if f.path[0] != "motion"
                    or f.path[1] == "label")
         await pilot.press("ctrl+s", "ctrl+n", "delete")
         await settle(pilot)
@@ -421,7 +423,8 @@ async def test_new_file_in_the_workspace_dialect(tmp_path):
         await pilot.pause()
         await pilot.press(*"0004-toast", "enter", *"videos/toast.mp4", "enter")
         await settle(pilot)
-        assert app.doc.display == "subgraphs/0004-toast.txt" and not app.doc.exists
+        doc = app.main_screen.doc
+        assert doc.display == "subgraphs/0004-toast.txt" and not doc.exists
         await type_in(pilot, ("in", 0, None, "label"), "bread")
         await type_in(pilot, ("in", 0, 0, "state"), "sliced")
         await type_in(pilot, ("motion", "label"), "toast")
@@ -441,7 +444,7 @@ async def test_help_palette_and_every_action_has_a_command(tmp_path):
     app = build(root)
     async with app.run_test(size=(80, 24)) as pilot:
         await settle(pilot)
-        app.editor.focus_first()
+        app.main_screen.editor.focus_first()
         await pilot.press("f1")
         await pilot.pause()
         assert type(app.screen).__name__ == "HelpScreen"
@@ -467,14 +470,14 @@ async def test_keymap_remapped_in_foon_toml(tmp_path):
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
-        app.screen.set_focus(app.editor._field(("in", 0, None, "label")))
+        app.screen.set_focus(app.main_screen.editor._field(("in", 0, None, "label")))
         await pilot.press("alt+q")  # an editor key, remapped too (alt+a plays the unit)
         await settle(pilot)
-        assert len(app.editor.draft.inputs[0].states) == 2
+        assert len(app.main_screen.editor.draft.inputs[0].states) == 2
         await type_in(pilot, ("motion", "end"), "0:08")
         await pilot.press("ctrl+s")  # no longer bound
         await settle(pilot)
-        assert app.doc.dirty or app.editor.dirty
+        assert app.main_screen.doc.dirty or app.main_screen.editor.dirty
         await pilot.press("f10")
         await settle(pilot)
         assert "M11\tfill\t0:02\t0:08" in (root / "subgraphs/green_tea.txt").read_text()
@@ -490,17 +493,19 @@ async def test_set_time_for_the_video_pane_and_the_video_hook(tmp_path):
     app = build(root, video=False)  # the bare hook; test_tui_video.py has the real pane
     async with app.run_test(size=(80, 24)) as pilot:
         await settle(pilot)
-        app.editor.set_time("end", "0:1x")
+        app.main_screen.editor.set_time("end", "0:1x")
         await pilot.pause()
-        assert [d.code for d in app.editor.check.diagnostics] == ["FOON401"]
-        app.editor.set_time("end", "0:10")
-        assert app.editor.times() == ("0:02", "0:10")
-        assert app.editor.check.diagnostics == []
-        assert app.time_format().value == "m:ss"
+        assert [d.code for d in app.main_screen.editor.check.diagnostics] == ["FOON401"]
+        app.main_screen.editor.set_time("end", "0:10")
+        assert app.main_screen.editor.times() == ("0:02", "0:10")
+        assert app.main_screen.editor.check.diagnostics == []
+        from foon_tui.annotate.timesyntax import time_format
+
+        assert time_format(app.main_screen.doc).value == "m:ss"
         from textual.widgets import Static
 
         assert not app.query_one("#video-pane").display
-        app.mount_video_pane(Static("video", id="fake-video"))
+        app.main_screen.mount_video_pane(Static("video", id="fake-video"))
         await pilot.pause()
         assert app.query_one("#video-pane").display and app.query_one("#fake-video")
 
@@ -554,9 +559,9 @@ async def test_diagnostics_match_foon_validate_for_every_demo_file(tmp_path):
             (merged / name).write_bytes((root / name).read_bytes())
         for f in sorted((root / "subgraphs").glob("*.txt")):
             shown = app.session.display(f)
-            app.open_path(f)
+            app.main_screen.open_path(f)
             await settle(pilot)
-            mine = sorted(str(d) for d in app.file_diagnostics)
+            mine = sorted(str(d) for d in app.main_screen.file_diagnostics)
             out = tmp_path / "out.json"
             cwd = os.getcwd()
             os.chdir(root)
@@ -583,7 +588,7 @@ async def test_duplicate_remove_and_motion_flag_keys(tmp_path):
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
-        ed = app.editor
+        ed = app.main_screen.editor
         app.screen.set_focus(ed._field(("in", 1, 0, "relation")))  # water, in [tap]
         await pilot.press("alt+d")  # an input is duplicated as an output
         await settle(pilot)
@@ -617,14 +622,14 @@ async def test_palette_runs_actions_by_name(tmp_path):
         await pilot.pause(0.3)
         await pilot.press("enter")
         await settle(pilot)
-        assert app.editor.index is None and app.editor.insert_at == 1
+        assert app.main_screen.editor.index is None and app.main_screen.editor.insert_at == 1
         await pilot.press("ctrl+p")
         await pilot.pause()
         await pilot.press(*"Open scrambled")
         await pilot.pause(0.3)
         await pilot.press("enter")
         await settle(pilot)
-        assert app.doc.display == EGGS
+        assert app.main_screen.doc.display == EGGS
 
 
 def notices(app) -> list[str]:
@@ -647,7 +652,7 @@ async def test_a_second_instance_is_warned_and_both_journals_are_restored(tmp_pa
         await settle(pilot)
         assert any(n.startswith("Another foon tui (pid ") for n in notices(app))
         assert app.screen.id != "restore-dialog"  # a running app's edits are its own
-        app.units_pane.units_list.focus()
+        app.main_screen.units_pane.units_list.focus()
         await pilot.press("delete")
         await until(pilot, lambda: app.journal.path_for("subgraphs/green_tea.txt").is_file(),
                     "the journal")
@@ -659,7 +664,8 @@ async def test_a_second_instance_is_warned_and_both_journals_are_restored(tmp_pa
         assert app2.screen.id == "restore-dialog"
         await pilot.press("enter")
         await settle(pilot)
-        assert len(app2.doc.units) == 3 and app2.doc.dirty  # the newest: the deletion
+        doc = app2.main_screen.doc
+        assert len(doc.units) == 3 and doc.dirty  # the newest: the deletion
         [copy] = (root / ".foon" / "conflicts").glob("green_tea.mine-*.txt")
         assert copy.read_text() == before.replace("boil", "simmer")
         assert path.read_text() == before
@@ -674,6 +680,6 @@ async def test_a_malformed_journal_does_not_stop_the_app(tmp_path):
     app = build(root)
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
-        assert app.screen.id != "restore-dialog" and app.doc is not None
+        assert app.screen.id != "restore-dialog" and app.main_screen.doc is not None
         assert any("bad journal record" in n for n in notices(app))
     assert list(dead.glob("x.jsonl.bad-*"))

@@ -6,6 +6,7 @@ Regenerate after an intended change with: pytest tests/tui/test_snapshots.py --s
 from __future__ import annotations
 
 import pytest
+
 from tests.helpers.app import build, demo_copy, settle
 
 
@@ -27,7 +28,7 @@ def test_main_layout(snap_compare, demo, size):
 def test_editor_with_a_validation_error(snap_compare, demo, size):
     async def run_before(pilot) -> None:
         await settle(pilot)
-        field = pilot.app.editor._field(("motion", "end"))
+        field = pilot.app.main_screen.editor._field(("motion", "end"))
         field.focus()
         await pilot.press("ctrl+u", *"0:0x")
         await settle(pilot)
@@ -54,15 +55,16 @@ def test_help_screen_at_80x24(snap_compare, demo):
 
 
 def test_conflict_dialog_at_80x24(snap_compare, demo, monkeypatch):
-    import foon_tui.tui.app
+    import foon_tui.tui.screens.annotate
 
-    monkeypatch.setattr(foon_tui.tui.app, "conflict_stamp", lambda: "20260101-120000")
+    monkeypatch.setattr(foon_tui.tui.screens.annotate, "conflict_stamp",
+                        lambda: "20260101-120000")
 
     async def run_before(pilot) -> None:
         await settle(pilot)
         path = demo / "subgraphs" / "green_tea.txt"
         path.write_bytes(path.read_bytes() + b"# changed by someone else\n")
-        field = pilot.app.editor._field(("motion", "end"))
+        field = pilot.app.main_screen.editor._field(("motion", "end"))
         field.focus()
         await pilot.press("ctrl+u", *"0:08", "ctrl+s")
         await settle(pilot)

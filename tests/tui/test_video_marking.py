@@ -15,12 +15,12 @@ import time
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
-from tests.helpers.app import build, demo_copy, settle
 
 from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
+from tests.helpers.app import build, demo_copy, settle
+from tests.helpers.binaries import make_clip, require_binary
 
 pytestmark = pytest.mark.mpv
 
@@ -108,29 +108,29 @@ async def test_mark_a_unit_against_mpv_and_save(workspace: Path) -> None:
         pane = app.query_one(VideoPane)
         assert pane.video == (workspace / "videos" / "green_tea.mp4").resolve()
         await loaded(pilot, pane)
-        assert app.doc.display == TEA and app.editor.index == 0
-        assert app.editor.times() == ("0:02", "0:09")
+        assert app.main_screen.doc.display == TEA and app.main_screen.editor.index == 0
+        assert app.main_screen.editor.times() == ("0:02", "0:09")
         # The cursor is in a text field: the alt keys mark instead of typing.
-        label = app.editor._field(("in", 0, None, "label"))
+        label = app.main_screen.editor._field(("in", 0, None, "label"))
         app.screen.set_focus(label)
         await pilot.pause()
         assert await keys(pilot, pane, "alt+shift+l", "alt+j", "alt+j") == pytest.approx(
             3.0, abs=FRAME)
         await keys(pilot, pane, "alt+w", seek=False)
-        assert app.editor.times()[0] == "0:02"  # 3.0 s less 600 ms, in the file's m:ss
-        assert app.focused is label and app.editor.draft.inputs[0].label == "kettle"
+        assert app.main_screen.editor.times()[0] == "0:02"  # 3.0 s less 600 ms, in the file's m:ss
+        assert app.focused is label and app.main_screen.editor.draft.inputs[0].label == "kettle"
         await keys(pilot, pane, "alt+l", "alt+l", "alt+l", "alt+l")
         await keys(pilot, pane, "alt+e", seek=False)
-        assert app.editor.times() == ("0:02", "0:06")  # 7.0 s less 600 ms
+        assert app.main_screen.editor.times() == ("0:02", "0:06")  # 7.0 s less 600 ms
         # An end before the start is refused and says so.
         await keys(pilot, pane, "alt+shift+j", "alt+shift+j")
         await keys(pilot, pane, "alt+e", seek=False)
-        assert app.editor.times() == ("0:02", "0:06")
+        assert app.main_screen.editor.times() == ("0:02", "0:06")
         assert any("would come before the start" in str(n.message)
                    for n in app._notifications)
         await pilot.press("ctrl+s")
         await settle(pilot)
-        await until(pilot, lambda: not app.doc.dirty, "the save")
+        await until(pilot, lambda: not app.main_screen.doc.dirty, "the save")
     assert motion_times(workspace / TEA, 0) == ("0:02", "0:06")
     marks = (workspace / "videos" / "green_tea.marks.tsv").read_text().splitlines()
     assert marks == ["0:02.40\tgreen_tea.txt unit 1 (fill) start 0:02",
@@ -148,10 +148,10 @@ async def test_hundredths_files_get_hundredths(workspace: Path) -> None:
         await keys(pilot, pane, "alt+l", "alt+l")
         assert await frame_step(pilot, pane) == pytest.approx(2.04, abs=0.005)
         await keys(pilot, pane, "alt+w", seek=False)
-        assert app.editor.times()[0] == "0:02:04"  # two seconds and a frame
+        assert app.main_screen.editor.times()[0] == "0:02:04"  # two seconds and a frame
         await pilot.press("ctrl+s")
         await settle(pilot)
-        await until(pilot, lambda: not app.doc.dirty, "the save")
+        await until(pilot, lambda: not app.main_screen.doc.dirty, "the save")
     assert motion_times(tea, 0) == ("0:02:04", "0:09")
 
 

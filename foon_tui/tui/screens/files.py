@@ -1,7 +1,9 @@
-"""Open, create and switch subgraph files."""
+"""Pick a file (a subgraph, a video, a timestamp log) and create subgraph files."""
 
 from __future__ import annotations
 
+import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import ClassVar
 
@@ -11,17 +13,32 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
-from textual.widgets import Button, OptionList, Select, Static
+from textual.widgets import Button, Input, OptionList, Select, Static
 from textual.widgets.option_list import Option
 
-from ..widgets.editor.completion import QuietInput as Input
-from ..widgets.editor.completion import rank
+from ...annotate.completions import rank
 
-NEW = "__new__"
+NEW = "__new__"  # the answer of the picker's "new file" entry
 
 
-class FilePickerScreen(ModalScreen[str | None]):
-    """Pick a subgraph file of the workspace (fuzzy filter); returns its path or NEW."""
+def fuzzy_filter(query: str, names: list[str]) -> list[str]:
+    """Best matches first, as the editor's completions rank them."""
+    return rank(query, {n: 0 for n in names}, limit=500) if query.strip() else names
+
+
+def substring_filter(query: str, names: list[str]) -> list[str]:
+    """The names that contain the query, in their own order."""
+    needle = query.strip().lower()
+    return [n for n in names if needle in n.lower()]
+
+
+class Picker(ModalScreen[str | None]):
+    """Pick one entry (type to filter); returns its value, NEW, or None when cancelled.
+
+    ``entries`` are (shown name, value, note). The file picker ranks fuzzily and
+    offers a new file; the video and log pickers keep names that contain the text and
+    take any existing path typed in (relative to ``root``).
+    """
 
     BINDINGS: ClassVar = [
         Binding("escape", "cancel", "Cancel", id="picker-cancel"),
@@ -30,47 +47,81 @@ class FilePickerScreen(ModalScreen[str | None]):
         Binding("up", "move(-1)", show=False, priority=True),
     ]
 
-    def __init__(self, files: list[tuple[str, Path, str]]) -> None:
-        """``files``: (display name, path, note such as 'modified' or '12 units')."""
+    def __init__(self, title: str, entries: list[tuple[str, str, str]], *,
+                 filter: Callable[[str, list[str]], list[str]] = substring_filter,
+                 new: str | None = None, root: Path | None = None,
+                 placeholder: str = "type to filter", hint: str = "Enter chooses · Esc cancels"
+                 ) -> None:
         super().__init__()
-        self.files = files
+        self.title_text = title
+        self.entries = entries
+        self.filter = filter
+        self.new = new  # the label of a "new file" entry, if there is one
+        self.root = root  # typed paths are taken, relative to it
+        self.placeholder = placeholder
+        self.hint = hint
 
     def compose(self) -> ComposeResult:
         with Vertical(id="picker-box", classes="dialog"):
-            yield Static(Text("Open a subgraph file", style="bold"), classes="dialog-title")
-            yield Input(placeholder="type to filter", id="picker-filter")
+            yield Static(Text(self.title_text, style="bold"), classes="dialog-title")
+            yield Input(placeholder=self.placeholder, id="picker-filter")
             yield OptionList(id="picker-list")
-            yield Static(Text("Enter opens · ctrl+t new file · Esc cancels", style="dim"))
+            yield Static("", id="picker-error")
+            yield Static(Text(self.hint, style="dim"))
 
     def on_mount(self) -> None:
         self._fill("")
         self.query_one("#picker-filter", Input).focus()
 
     def _fill(self, query: str) -> None:
-        names = {d: i for i, (d, _, _) in enumerate(self.files)}
-        order = rank(query, {d: 0 for d in names}, limit=500) if query else list(names)
-        ol = self.query_one("#picker-list", OptionList)
+        by_name = {shown: (value, note) for shown, value, note in self.entries}
         options = []
-        for d in order:
-            _, path, note = self.files[names[d]]
-            options.append(Option(Text.assemble(d, (f"  {note}", "dim")), id=str(path)))
-        options.append(Option(Text("+ new subgraph file…", style="italic"), id=NEW))
+        for shown in self.filter(query, list(by_name)):
+            value, note = by_name[shown]
+            options.append(Option(Text.assemble(shown, (note, "dim")), id=value))
+        if self.new is not None:
+            options.append(Option(Text(self.new, style="italic"), id=NEW))
+        ol = self.query_one("#picker-list", OptionList)
         ol.set_options(options)
-        ol.highlighted = 0
+        if options:
+            ol.highlighted = 0
 
     @on(Input.Changed, "#picker-filter")
     def _filter(self, event: Input.Changed) -> None:
+        self._error("")
         self._fill(event.value)
+
+    def _typed_path(self, typed: str) -> Path | None:
+        if self.root is None or not typed:
+            return None
+        path = Path(os.path.expanduser(typed))
+        path = path if path.is_absolute() else self.root / path
+        return path.resolve() if path.is_file() else None
 
     @on(Input.Submitted, "#picker-filter")
     def _submit(self, event: Input.Submitted) -> None:
+        typed = event.value.strip()
+        path = self._typed_path(typed)
+        if path is not None:
+            self.dismiss(str(path))
+            return
         ol = self.query_one("#picker-list", OptionList)
-        if ol.highlighted is not None:
+        if ol.highlighted is not None and ol.option_count:
             self.dismiss(ol.get_option_at_index(ol.highlighted).id)
+        elif typed:
+            self._error(f"{typed}: no such file")
+
+    def _error(self, text: str) -> None:
+        box = self.query_one("#picker-error", Static)
+        box.update(Text(text))
+        box.display = bool(text)
 
     @on(OptionList.OptionSelected, "#picker-list")
     def _chosen(self, event: OptionList.OptionSelected) -> None:
         self.dismiss(event.option.id)
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        return self.new is not None if action == "new" else True
 
     def action_move(self, delta: int) -> None:
         ol = self.query_one("#picker-list", OptionList)
@@ -82,6 +133,29 @@ class FilePickerScreen(ModalScreen[str | None]):
 
     def action_cancel(self) -> None:
         self.dismiss(None)
+
+
+def file_picker(files: list[tuple[str, Path, str]]) -> Picker:
+    """Pick a subgraph file of the workspace; ``files``: (shown name, path, note)."""
+    entries = [(shown, str(path), f"  {note}" if note else "") for shown, path, note in files]
+    return Picker("Open a subgraph file", entries, filter=fuzzy_filter,
+                  new="+ new subgraph file…",
+                  hint="Enter opens · ctrl+t new file · Esc cancels")
+
+
+def media_picker(title: str, files: list[Path], *, root: Path,
+                 current: Path | None = None) -> Picker:
+    """Pick a video or a timestamp log: the workspace's files, or any path typed in."""
+    root = root.resolve()
+    entries = []
+    for path in files:
+        try:
+            shown = path.relative_to(root).as_posix()
+        except ValueError:
+            shown = str(path)
+        entries.append((shown, str(path), "  (current)" if path == current else ""))
+    return Picker(title, entries, root=root,
+                  placeholder="type to filter, or a path (relative to the workspace)")
 
 
 class NewFileScreen(ModalScreen[dict | None]):
@@ -97,7 +171,7 @@ class NewFileScreen(ModalScreen[dict | None]):
     def compose(self) -> ComposeResult:
         with Vertical(id="new-box", classes="dialog"):
             yield Static(Text("New subgraph file", style="bold"), classes="dialog-title")
-            yield Static(f"in {self.folder}/", classes="dim")
+            yield Static(Text(f"in {self.folder}/"), classes="dim")
             yield Input(placeholder="file name, e.g. 0112-fried_rice.txt", id="new-name")
             yield Input(placeholder="video source (URL or path), optional", id="new-source")
             yield Select([("indexed (O12, S3, M7 with times)", "indexed"),

@@ -26,7 +26,8 @@ def key_table(keymap: dict[str, str]) -> Table:
             continue
         table.add_row(Text(group, style="bold underline"), "", "")
         for s in specs:
-            table.add_row(effective_keys(s, keymap), s.id, s.help)
+            # the keys come from foon.toml: text, never markup
+            table.add_row(Text(effective_keys(s, keymap)), s.id, s.help)
     table.add_row(Text("Always", style="bold underline"), "", "")
     table.add_row("ctrl+p", "command-palette", "Every action by name, with its key")
     table.add_row("tab / shift+tab", "", "Next / previous field")

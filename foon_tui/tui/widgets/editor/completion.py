@@ -1,63 +1,23 @@
 """Autocomplete from the universal FOON's vocabulary: fuzzy, most frequent first.
 
-:func:`rank` orders candidates in tiers (exact, prefix, word prefix, substring,
-fuzzy) and, within a tier, by how often the universal FOON uses them. A
-:class:`CompletingInput` shows the ranked list in the one :class:`SuggestionList`
-of its screen, drawn over the form under the field; Down/Up move, Tab or Enter
-takes a suggestion, Escape closes the list. The list never takes the focus, so
-typing goes on in the field.
+A :class:`CompletingInput` asks its
+:class:`~foon_tui.annotate.completions.CompletionSource` for candidates, ranks them
+with :func:`~foon_tui.annotate.completions.rank`, and shows the ranked list in the
+one :class:`SuggestionList` of its screen, drawn over the form under the field;
+Down/Up move, Tab or Enter takes a suggestion, Escape closes the list. The list
+never takes the focus, so typing goes on in the field.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Mapping
 
-from rapidfuzz import fuzz, process
 from rich.text import Text
 from textual import events
 from textual.widgets import Input, Static
 
+from ....annotate.completions import CompletionSource, rank
 from ...keymap import COMPLETION, bindings
-
-LIMIT = 8
-
-
-def rank(query: str, counts: Mapping[str, int], limit: int = LIMIT,
-         first: Iterable[str] = ()) -> list[str]:
-    """Candidates for ``query``; ``first`` (e.g. the open file's outputs) lead each tier."""
-    boosted = {c: n for n, c in enumerate(first)}
-    q = query.strip().lower()
-
-    def order(c: str) -> tuple:
-        return (boosted.get(c, len(boosted)), -counts.get(c, 0), c)
-
-    if not q:
-        return sorted(counts, key=order)[:limit]
-    tiers: list[list[str]] = [[], [], [], []]
-    for c in counts:
-        lc = c.lower()
-        if lc == q:
-            tiers[0].append(c)
-        elif lc.startswith(q):
-            tiers[1].append(c)
-        elif any(w.startswith(q) for w in lc.split()):
-            tiers[2].append(c)
-        elif q in lc:
-            tiers[3].append(c)
-    out: list[str] = []
-    for tier in tiers:
-        out.extend(sorted(tier, key=order))
-        if len(out) >= limit:
-            return out[:limit]
-    taken = set(out)
-    rest = [c for c in counts if c not in taken]
-    if rest and len(q) >= 2:
-        hits = process.extract(q, [c.lower() for c in rest], scorer=fuzz.WRatio,
-                               score_cutoff=72, limit=limit * 3)
-        fuzzy = [(rest[i], score) for _, score, i in hits]
-        fuzzy.sort(key=lambda cs: (-round(cs[1] / 10), *order(cs[0])))
-        out.extend(c for c, _ in fuzzy)
-    return out[:limit]
 
 
 class SuggestionList(Static, can_focus=False):
@@ -156,24 +116,13 @@ class SuggestionList(Static, can_focus=False):
             self.owner.accept(self._items[row])
 
 
-# A source gives (counts, boosted-first) for a completion kind.
-Source = Callable[[str], tuple[Mapping[str, int], list[str]]]
-
-
-class QuietInput(Input):
-    """An input that follows the app's cursor-blink setting (tests freeze it)."""
-
-    def on_mount(self) -> None:
-        self.cursor_blink = getattr(self.app, "cursor_blink_enabled", True)
-
-
-class CompletingInput(QuietInput):
+class CompletingInput(Input):
     """An input that completes from a vocabulary ``kind`` ('labels', 'states', 'motions',
-    'relation' or 'goal'); the app supplies the candidates through ``source``."""
+    'relation' or 'goal'); ``source`` supplies the candidates."""
 
     BINDINGS = bindings(COMPLETION)
 
-    def __init__(self, *args, kind: str = "labels", source: Source | None = None,
+    def __init__(self, *args, kind: str = "labels", source: CompletionSource | None = None,
                  **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.kind = kind
@@ -200,7 +149,7 @@ class CompletingInput(QuietInput):
         box = self.suggestions
         if box is None or self.source is None or not self.has_focus:
             return
-        counts, first = self.source(self.kind)
+        counts, first = self.source.candidates(self.kind)
         a, b = self._token()
         query = self.value[a:b]
         items = rank(query, counts, first=first)

@@ -23,7 +23,7 @@ from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widget import Widget
 from textual.widgets import Checkbox, Input, Static
 
-from ....diagnostics import Diagnostic
+from ....annotate.completions import Candidates, CompletionSource
 from ....annotate.editing import (
     DraftCheck,
     ObjectDraft,
@@ -33,8 +33,9 @@ from ....annotate.editing import (
     draft_from_unit,
     draft_lines,
 )
+from ....diagnostics import Diagnostic
 from ...keymap import EDITOR, bindings
-from ...messages import DraftChanged
+from ...messages import DirtyChanged, DraftChanged
 from .completion import CompletingInput
 
 Path = tuple  # ("in"|"out", j, k|None, field) or ("motion", field)
@@ -175,8 +176,10 @@ Diagnostics below the form are those `foon validate` gives this unit in the file
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
 """
 
-    def __init__(self, *, id: str | None = None) -> None:
+    def __init__(self, *, source: CompletionSource | None = None,
+                 id: str | None = None) -> None:
         super().__init__(id=id)
+        self.source = source  # the universal FOON's words, for the fields
         self.session = None
         self.doc = None
         self.draft: UnitDraft = _default_draft()
@@ -198,7 +201,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         with Horizontal(id="motion-row", classes="row"):
             yield Marker(("motion",))
             yield FieldInput(("motion", "label"), "", kind="motions", placeholder="motion",
-                             source=self._source, classes="motion")
+                             source=self, classes="motion")
             yield FieldInput(("motion", "start"), "", kind="time", placeholder="start",
                              source=None, classes="time")
             yield FieldInput(("motion", "end"), "", kind="time", placeholder="end",
@@ -208,9 +211,14 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         yield Static("", id="diagnostics")
         yield Static("", id="raw")
 
-    def _source(self, kind: str):
-        app = self.app
-        return app.completion_source(kind) if hasattr(app, "completion_source") else ({}, [])
+    def candidates(self, kind: str) -> Candidates:
+        """The fields' completion source: the given one, with the unit's own objects
+        first in a relation (the likely ``[x]`` and ``{a,b}``)."""
+        counts, first = self.source.candidates(kind) if self.source is not None else ({}, [])
+        if kind == "relation":
+            d = self.draft
+            first = [o.label for o in (*d.inputs, *d.outputs) if o.label.strip()]
+        return counts, first
 
     @property
     def indexed(self) -> bool:
@@ -293,6 +301,9 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
 
     # --- rebuilding the rows -----------------------------------------------
     def _rebuild(self, focus: Path | None = None) -> AwaitComplete:
+        # The check follows the new draft now, not when the rows are built: a key
+        # pressed in between (ctrl+s) must see whether this draft is edited.
+        self.check = self._check_now()
         self._blocks_version += 1
         if focus is not None:
             self._focus_path = focus
@@ -310,7 +321,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
                 box = self.query_one(box_id, Vertical)
                 await box.remove_children()
                 await box.mount_all(
-                    ObjectBlock(side, j, o, indexed=self.indexed, source=self._source,
+                    ObjectBlock(side, j, o, indexed=self.indexed, source=self,
                                 read_only=self.read_only)
                     for j, o in enumerate(objs))
             for f, value in (("label", self.draft.motion), ("start", self.draft.start),
@@ -328,8 +339,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             self.revalidate()
             self._update_title()
             self._building = False
-            if hasattr(self.app, "update_title"):
-                self.app.update_title()  # the app's title says whether edits are unsaved
+            self.post_message(DirtyChanged())  # the screen's title says if edits are unsaved
             if self._focus_path is not None:
                 w = self._field(self._focus_path)
                 self._focus_path = None
@@ -349,7 +359,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
     def _update_title(self) -> None:
         title = self.query_one("#editor-title", Static)
         if self.doc is None:
-            update_if_changed(title, "No file open: ctrl+o opens one, ctrl+t creates one",
+            update_if_changed(title, Text("No file open: ctrl+o opens one, ctrl+t creates one"),
                               fixed=True)
             return
         n = len(self.doc.units)
@@ -363,7 +373,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             text += "  [read-only]"
         elif self.dirty:
             text += "  (edited)"
-        update_if_changed(title, text, fixed=True)
+        update_if_changed(title, Text(text), fixed=True)  # a label is text, never markup
 
     # --- the draft follows the fields ----------------------------------------
     def _set(self, path: Path, value) -> bool:
@@ -407,13 +417,17 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         self.screen.focus_next()
 
     # --- checking ------------------------------------------------------------
-    def revalidate(self) -> DraftCheck | None:
+    def _check_now(self) -> DraftCheck | None:
         if self.session is None or self.doc is None:
-            self.check = None
-            self._show([], [])
             return None
-        self.check = self.session.check(self.doc, self.draft, self.index, self.insert_at)
-        self._show(self.check.diagnostics, self.check.lines)
+        return self.session.check(self.doc, self.draft, self.index, self.insert_at)
+
+    def revalidate(self) -> DraftCheck | None:
+        self.check = self._check_now()
+        if self.check is None:
+            self._show([], [])
+        else:
+            self._show(self.check.diagnostics, self.check.lines)
         return self.check
 
     def _show(self, diags: list[Diagnostic], lines: list[str]) -> None:
@@ -561,6 +575,29 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             await self.load_unit(self.index)
         else:
             await self.new_unit(self.insert_at)
+
+    # --- the file's units changed under the editor ----------------------------------
+    def unit_removed(self, index: int) -> None:
+        """Unit ``index`` left the file: a new unit in its place if it was the one edited."""
+        if self.index == index:
+            self.new_unit(index)
+        elif self.index is not None and self.index > index:
+            self.index -= 1
+
+    def unit_moved(self, index: int, to: int) -> None:
+        if self.index == index:
+            self.index = to
+
+    def units_changed(self, *, new_if_gone: bool = True) -> None:
+        """Undo, redo or a save changed the units: show the unit again unless it has
+        edits (a new unit when it is gone, if ``new_if_gone``)."""
+        if self.dirty or self.doc is None:
+            return
+        n = len(self.doc.units)
+        if self.index is not None and self.index < n:
+            self.load_unit(self.index)
+        elif new_if_gone:
+            self.new_unit(min(self.insert_at or n, n))
 
     def first_path(self) -> Path:
         return ("in", 0, None, "label") if self.draft.inputs else ("motion", "label")

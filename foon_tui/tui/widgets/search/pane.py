@@ -1,7 +1,7 @@
 """The search pane: pick a goal, an algorithm and a kitchen; show the task tree.
 
 The goal completes fuzzily over the universal FOON's objects, the outputs of the
-open file first. The app runs the search in a worker thread and hands the
+open file first. The screen runs the search in a worker thread and hands the
 :class:`~foon_tui.search.SearchResult` to :meth:`SearchPane.show_result`.
 """
 
@@ -14,11 +14,11 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Input, OptionList, Select, Static
 from textual.widgets.option_list import Option
 
+from ....annotate.completions import CompletionSource
+from ....search import ALGORITHMS
 from ...messages import SearchRequested, ShowProvenance
 from ..editor.completion import CompletingInput
 from ..universal.pane import short_path
-
-ALGORITHMS = ("bfs", "ids", "gbfs-success", "gbfs-inputs")
 
 
 class GoalInput(CompletingInput):
@@ -38,13 +38,15 @@ step with its motion's success rate. Selecting a step shows where its unit came
 from. A unit saved a moment ago is searched too.
 """
 
-    def __init__(self, *, id: str | None = None) -> None:
+    def __init__(self, *, source: CompletionSource | None = None,
+                 id: str | None = None) -> None:
         super().__init__(id=id)
+        self.source = source  # the goal field's candidates
         self.result = None
 
     def compose(self) -> ComposeResult:
         yield Static("Search", classes="pane-title")
-        yield GoalInput(placeholder="goal object", kind="goal", source=self._source,
+        yield GoalInput(placeholder="goal object", kind="goal", source=self.source,
                         id="goal", compact=True)
         with Horizontal(id="search-options"):
             yield Select([(a, a) for a in ALGORITHMS], value="bfs", allow_blank=False,
@@ -52,10 +54,6 @@ from. A unit saved a moment ago is searched too.
             yield Select([], id="kitchen", compact=True, prompt="kitchen")
         yield Static(Text("Enter or F5 runs the search", style="dim"), id="search-summary")
         yield OptionList(id="steps")
-
-    def _source(self, kind: str):
-        app = self.app
-        return app.completion_source(kind) if hasattr(app, "completion_source") else ({}, [])
 
     # --- inputs ------------------------------------------------------------------
     @property
@@ -86,7 +84,7 @@ from. A unit saved a moment ago is searched too.
     def set_kitchens(self, names: list[str]) -> None:
         sel = self.query_one("#kitchen", Select)
         current = self.kitchen
-        sel.set_options([(short_path(n), n) for n in names])
+        sel.set_options([(Text(short_path(n)), n) for n in names])  # file names: not markup
         if names:
             sel.value = current if current in names else names[0]
 

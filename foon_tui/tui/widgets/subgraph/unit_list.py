@@ -15,9 +15,9 @@ from textual.widgets import OptionList, Static
 from textual.widgets.option_list import Option
 
 from ....diagnostics import Diagnostic
-from ...keymap import UNITS, bindings
-from ...messages import EditUnit, UnitHighlighted
 from ....model import FunctionalUnit
+from ...keymap import UNITS, bindings
+from ...messages import DeleteUnit, EditUnit, MoveUnit, UnitHighlighted
 
 
 def span_text(u: FunctionalUnit) -> str:
@@ -65,11 +65,11 @@ class UnitList(OptionList):
 
     def action_delete_selected(self) -> None:
         if self.highlighted is not None:
-            self.call_later(self.app.run_action, f"delete_unit({self.highlighted})")
+            self.post_message(DeleteUnit(self.highlighted))
 
     def action_move_selected(self, delta: int) -> None:
         if self.highlighted is not None:
-            self.call_later(self.app.run_action, f"move_unit({self.highlighted}, {delta})")
+            self.post_message(MoveUnit(self.highlighted, delta))
 
 
 class SubgraphPane(Vertical):

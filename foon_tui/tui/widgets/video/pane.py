@@ -29,8 +29,6 @@ from textual.widgets import Static
 
 from ....annotate.config import VideoSection
 from ....annotate.trust import PlayerLaunch
-from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
-from ....video.timelog import TimelogError, append_mark, marks_path_for
 from ....times import Reading, TimeFormat, format_clock
 from ....video.controller import (
     LOG_SUFFIXES_IN_LOG_DIRS,
@@ -42,7 +40,9 @@ from ....video.controller import (
     list_media,
     list_videos,
 )
-from .picker import MediaPicker
+from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
+from ....video.timelog import TimelogError, append_mark, marks_path_for
+from ...messages import PickFile, TogglePane
 from .timelog_view import TimelogView
 
 
@@ -274,21 +274,16 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         if self.subgraph is not None:
             folders.append(self.subgraph.parent)
         title = "Choose the video for " + (self.subgraph.name if self.subgraph else "this file")
-        self.app.push_screen(
-            MediaPicker(title, list_videos(folders), root=self.root, current=self.video),
-            self.choose_video,
-        )
+        self.post_message(PickFile(title, list_videos(folders), self.root, self.video,
+                                   self.choose_video))
 
     def pick_log(self) -> None:
         folders = [*self.log_dirs]
         if self.video is not None:
             folders.append(self.video.parent)
         files = list_media(folders, LOG_SUFFIXES_IN_LOG_DIRS)
-        self.app.push_screen(
-            MediaPicker("Choose the timestamp log", files, root=self.root,
-                        current=self.timelog),
-            self.choose_log,
-        )
+        self.post_message(PickFile("Choose the timestamp log", files, self.root, self.timelog,
+                                   self.choose_log))
 
     # ------------------------------------------------------------------ the player's state
 
@@ -383,9 +378,9 @@ reaction offset from `foon.toml`), in the file's own time syntax.
             try:
                 return await coro
             except (VideoError, MarkRefused, TimelogError) as exc:
-                self.notify(str(exc), severity="warning", timeout=6)
+                self.notify(str(exc), severity="warning", timeout=6, markup=False)
             except ValueError as exc:
-                self.notify(f"{what}: {exc}", severity="warning", timeout=6)
+                self.notify(f"{what}: {exc}", severity="warning", timeout=6, markup=False)
             return None
 
         task = asyncio.create_task(guarded(), name=f"video: {what}")
@@ -492,22 +487,20 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         try:
             await asyncio.to_thread(append_mark, path, seconds, text)
         except TimelogError as exc:
-            self.notify(str(exc), severity="error", timeout=8)
+            self.notify(str(exc), severity="error", timeout=8, markup=False)
             return False
         return True
 
     # panes and files
     def _do_focus_log(self) -> None:
-        if not self.display or (self.parent is not None and not self.parent.display):
-            self._do_toggle_pane()
-        self.timelog_view.focus()
+        self.display = True
+        if self.parent is not None and not self.parent.display:
+            self.post_message(TogglePane("video", focus=self.timelog_view))  # shown, focused
+        else:
+            self.timelog_view.focus()
 
     def _do_toggle_pane(self) -> None:
-        toggle = getattr(self.app, "action_toggle_pane", None)
-        if toggle is not None and self.parent is not None and self.parent.id == "video-pane":
-            toggle("video")
-        else:
-            self.display = not self.display
+        self.post_message(TogglePane("video"))  # the screen shows or hides the pane's place
 
     def _do_choose_video(self) -> None:
         self.pick_video()

@@ -1,4 +1,4 @@
-"""Marks into the annotator's unit editor: the :class:`~.pane.MarkTarget` of the app.
+"""Marks into the annotator's unit editor: the :class:`~.pane.MarkTarget` of the screen.
 
 The unit being edited is the one marked; its start and end are set through
 :meth:`UnitEditor.set_time`, exactly as if typed, so the editor validates them
@@ -7,31 +7,36 @@ and the next apply or save writes them into the file in its own syntax.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from collections.abc import Callable
+from typing import Literal
 
-from ....video.marking import MarkRefused
-from ....parse import reading_of
+from ....annotate.document import Document
+from ....annotate.timesyntax import time_format, time_reading
 from ....times import Reading, TimeFormat
+from ....video.marking import MarkRefused
+from ..editor.unit_editor import UnitEditor
 
 
 class EditorTarget:
-    """Reads and sets the motion times of the unit in ``app.editor``.
+    """Reads and sets the motion times of the unit in the editor.
 
-    ``app`` is the annotator app: it has ``doc`` (the open Document), ``editor``
-    (the UnitEditor) and ``time_format()``.
+    ``editor`` and ``doc`` give the unit editor and the open document as they are
+    when a mark is made (the screen switches files under the video pane).
     """
 
-    def __init__(self, app: Any) -> None:
-        self.app = app
+    def __init__(self, editor: Callable[[], UnitEditor],
+                 doc: Callable[[], Document | None]) -> None:
+        self._editor = editor
+        self._doc_now = doc
 
-    def _doc(self) -> Any:
-        doc = self.app.doc
+    def _doc(self) -> Document:
+        doc = self._doc_now()
         if doc is None:
             raise MarkRefused("no file open: ctrl+o opens one, ctrl+t creates one")
         return doc
 
     def times(self) -> tuple[str, str]:
-        return self.app.editor.times()
+        return self._editor().times()
 
     def set_time(self, which: Literal["start", "end"], text: str) -> None:
         doc = self._doc()
@@ -41,18 +46,17 @@ class EditorTarget:
             raise MarkRefused(
                 f"{doc.display} is in the unindexed dialect, which has no motion times"
             )
-        self.app.editor.set_time(which, text)
+        self._editor().set_time(which, text)
 
     def time_format(self) -> TimeFormat:
-        return self.app.time_format()
+        return time_format(self._doc_now())
 
     def time_reading(self) -> Reading:
-        doc = self.app.doc
-        return reading_of(doc.result) if doc is not None else Reading.HUNDREDTHS
+        return time_reading(self._doc_now())
 
     def describe(self) -> str:
-        editor = self.app.editor
-        doc = self.app.doc
+        editor = self._editor()
+        doc = self._doc_now()
         name = doc.path.name if doc is not None else "?"
         motion = editor.draft.motion.strip()
         unit = f"unit {editor.index + 1}" if editor.index is not None else "new unit"

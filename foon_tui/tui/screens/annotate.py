@@ -1,0 +1,890 @@
+"""The work surface: the open file's units, the unit editor, the video, the universal
+FOON and the search pane, with the keys and handlers that drive them.
+
+One screen: the unit list of the open file (left), the unit editor (centre, with
+the video pane under it), and the universal FOON and search panes (right). Below
+120 columns the right column is hidden until asked for, and then takes the place of
+the unit list.
+
+Loading, saving (with its merge), reloading and searching run in worker threads,
+which post their results back as messages (:mod:`foon_tui.tui.messages`); the
+session's lock keeps them off the index at the same time. Every change to a file is
+journalled (:mod:`foon_tui.annotate.journal`) until it is saved.
+
+The video pane (:class:`~foon_tui.tui.widgets.video.pane.VideoPane`, in
+``#video-pane`` under the editor) drives mpv. Its keys (the ``Video`` group of
+:mod:`foon_tui.tui.keymap`) are screen bindings with priority, run by
+:class:`~foon_tui.tui.widgets.video.actions.VideoActions`, so marks work inside an
+editor field; a mark goes into the edited unit through
+:class:`~foon_tui.tui.widgets.video.target.EditorTarget`.
+"""
+
+from __future__ import annotations
+
+import time
+from functools import partial
+from pathlib import Path
+
+from rich.text import Text
+from textual import on, work
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
+from textual.widget import Widget
+from textual.widgets import Static
+
+from ...annotate.completions import Completions
+from ...annotate.document import ConflictError, Document, ReadOnlyError, conflict_copy_path
+from ...annotate.editing import FULL_CHECK_LIMIT
+from ...annotate.journal import Journal, draft_from_json, draft_to_json
+from ...annotate.session import SaveReport, Session
+from ...annotate.state import initial_file, remember_file
+from ...annotate.trust import PlayerLaunch
+from ...annotate.workspace import Workspace
+from ...errors import os_reason
+from ..keymap import VIDEO, WORK, bindings
+from ..messages import (
+    AllSaved,
+    DeleteUnit,
+    DirtyChanged,
+    DraftChanged,
+    EditUnit,
+    FileChecked,
+    Loaded,
+    LoadFailed,
+    MoveUnit,
+    Opened,
+    PickFile,
+    Reloaded,
+    Saved,
+    SaveFailed,
+    SearchDone,
+    SearchFailed,
+    SearchRequested,
+    ShowProvenance,
+    TogglePane,
+    UnitHighlighted,
+)
+from ..widgets.editor.completion import SuggestionList
+from ..widgets.editor.unit_editor import UnitEditor, update_if_changed
+from ..widgets.footer import QuietFooter
+from ..widgets.search.pane import SearchPane
+from ..widgets.subgraph.unit_list import SubgraphPane
+from ..widgets.universal.pane import UniversalPane
+from ..widgets.video.actions import VideoActions
+from ..widgets.video.pane import VideoPane
+from ..widgets.video.target import EditorTarget
+from .dialogs import conflict_dialog
+from .files import NEW, NewFileScreen, file_picker, media_picker
+
+NARROW = 120  # below this many columns the side column is hidden by default
+BUSY = {"save", "undo", "redo", "apply_unit", "delete_unit", "move_unit"}  # not while saving
+
+
+def conflict_stamp() -> str:
+    """The time stamp in the name of a "keep both" copy."""
+    return time.strftime("%Y%m%d-%H%M%S")
+
+
+def notify_text(widget: Widget, message: str, **kwargs) -> None:
+    """A notification whose text (file names, labels) is shown as typed, never as markup."""
+    widget.notify(message, markup=False, **kwargs)
+
+
+class AnnotateScreen(VideoActions, Screen):
+    BINDINGS = bindings(WORK) + bindings(VIDEO)
+
+    def __init__(self, workspace: Workspace, session: Session, journal: Journal | None, *,
+                 video: bool = True, video_headless: bool = False,
+                 watch_interval: float | None = 2.0, launch: PlayerLaunch | None = None,
+                 timings: dict[str, float] | None = None) -> None:
+        super().__init__()
+        self.workspace = workspace
+        self.session = session
+        self.journal = journal
+        self.completions = Completions(session)
+        self.video_enabled = video
+        self.video_headless = video_headless  # mpv without a window or sound (tests)
+        self.watch_interval = watch_interval
+        self.launch = launch  # how mpv is run, as the workspace's trust allows
+        self.timings = timings if timings is not None else {}
+        self.doc: Document | None = None
+        self.saving = False
+        self.selected: int | None = None
+        self.last_save: SaveReport | None = None
+        self.file_diagnostics: list = []  # of the open file, as `foon validate` gives them
+        self.drafts: dict[str, tuple] = {}  # per file: (draft, index, insert_at, dirty)
+        self._journal_timer = None
+        self._warned_disk: set[str] = set()
+        self.units_visible = True
+        self.side_visible = True
+        self._narrow = False
+
+    # --- layout ------------------------------------------------------------------
+    def compose(self) -> ComposeResult:
+        # The panes are kept by name: the screen is their one owner.
+        self.units_pane = SubgraphPane(id="units-pane")
+        self.editor = UnitEditor(source=self.completions, id="editor")
+        self.universal = UniversalPane(id="universal")
+        self.search_pane = SearchPane(source=self.completions, id="search")
+        yield Static("", id="title-bar")
+        with Horizontal(id="main"):
+            yield self.units_pane
+            with Vertical(id="center"):
+                yield self.editor
+                with Vertical(id="video-pane"):
+                    if self.video_enabled:
+                        yield self._video()
+            with Vertical(id="side"):
+                yield self.universal
+                yield self.search_pane
+        yield SuggestionList(id="suggestions")
+        yield QuietFooter()
+
+    def _video(self) -> VideoPane:
+        ws = self.workspace
+        target = EditorTarget(lambda: self.editor, lambda: self.doc)
+        return VideoPane(ws.config.video, root=ws.root, video_dirs=ws.video_dirs(),
+                         log_dirs=ws.log_dirs(), target=target, headless=self.video_headless,
+                         launch=self.launch)
+
+    def on_mount(self) -> None:
+        self._apply_layout(self.app.size.width, initial=True)
+        self.query_one("#video-pane").display = self.video_enabled
+        self._fit_video(self.app.size.height)
+        self.units_pane.show(None, [], [], loading=True)
+        self.update_title()
+        if self.watch_interval:
+            self.set_interval(self.watch_interval, self._check_disk)
+        self.timings["mounted"] = time.perf_counter()
+        self.call_after_refresh(lambda: self.timings.setdefault("first_paint",
+                                                                time.perf_counter()))
+        self.load_workspace()
+
+    def on_resize(self, event) -> None:
+        self._apply_layout(event.size.width)
+        self._fit_video(event.size.height)
+
+    def _fit_video(self, height: int) -> None:
+        pane = self.video_pane()
+        if pane is not None:
+            pane.fit(height)
+
+    def _apply_layout(self, width: int, initial: bool = False) -> None:
+        narrow = width < NARROW
+        if initial or narrow != self._narrow:
+            self._narrow = narrow
+            self.units_visible = True
+            self.side_visible = not narrow
+        self.set_class(narrow, "-narrow")
+        self.query_one("#units-pane").display = self.units_visible
+        self.query_one("#side").display = self.side_visible
+
+    def update_title(self) -> None:
+        t = Text(no_wrap=True, overflow="ellipsis")
+        t.append(" foon ", style="bold reverse")
+        t.append(f" {self.workspace.name}", style="bold")
+        if self.doc is not None:
+            t.append(f"  ·  {self.doc.display}")
+            if self.doc.read_only:
+                t.append("  read-only", style="bold red")
+            elif self.doc.dirty or self.editor.dirty:
+                t.append("  ● unsaved", style="bold yellow")
+        if self.workspace.demo:  # last: on a narrow terminal the file name matters more
+            t.append("   DEMO workspace: 'foon init DIR' starts your own", style="yellow")
+        update_if_changed(self.query_one("#title-bar", Static), t, fixed=True)
+
+    @on(DirtyChanged)
+    def _dirty_changed(self, event: DirtyChanged) -> None:
+        event.stop()
+        self.update_title()
+
+    # --- loading ---------------------------------------------------------------
+    @work(thread=True, exclusive=True, group="load")
+    def load_workspace(self) -> None:
+        try:
+            first = initial_file(self.workspace)
+            if first is not None:
+                self.post_message(Opened(self.session.open(first)))
+            report = self.session.load()
+            pending = self.journal.pending() if self.journal is not None else []
+        except OSError as exc:  # e.g. a folder that cannot be listed
+            where = exc.filename or self.workspace.root
+            self.post_message(LoadFailed(f"{where}: cannot load the workspace: "
+                                         f"{os_reason(exc)}"))
+            return
+        self.post_message(Loaded(report, pending))  # the app offers the journal
+
+    @on(LoadFailed)
+    def _load_failed(self, event: LoadFailed) -> None:
+        notify_text(self, event.text, severity="error", timeout=15)
+
+    @on(Loaded)
+    def _loaded(self, event: Loaded) -> None:
+        self.timings["loaded"] = time.perf_counter()
+        for p in event.report.problems:
+            notify_text(self, p, severity="error", timeout=10)
+        self.completions.clear()
+        self._refresh_universal()
+        self.search_pane.set_kitchens(self.session.kitchen_names)
+        if self.doc is None:
+            self.units_pane.show(None, [], [])
+        else:
+            self.editor.revalidate()
+            self.refresh_units()
+        for note in self.workspace.notes:
+            self.log(note)
+
+    def _refresh_universal(self) -> None:
+        with self.session.lock:
+            stats = self.session.index.stats()
+        self.universal.show_counts(stats, self.session.base_files, len(self.session.results))
+
+    # --- documents ---------------------------------------------------------------
+    @property
+    def selected_unit(self):
+        if self.doc is None or self.selected is None or self.selected >= len(self.doc.units):
+            return None
+        return self.doc.units[self.selected]
+
+    @on(Opened)
+    def _opened(self, event: Opened) -> None:
+        self.show_document(event.doc)
+
+    def show_document(self, doc: Document) -> None:
+        if self.doc is not None and self.doc is not doc:
+            ed = self.editor
+            self.drafts[self.doc.display] = (ed.draft, ed.index, ed.insert_at, ed.dirty)
+        self.doc = self.completions.doc = doc
+        self.selected = 0 if doc.units else None
+        self.timings.setdefault("first_doc", time.perf_counter())
+        saved = self.drafts.pop(doc.display, None)
+        self.editor.bind(self.session, doc)
+        if saved is not None and saved[3]:
+            self.editor.load_draft(saved[0], saved[1], saved[2])
+        elif saved is not None and saved[1] is not None and saved[1] < len(doc.units):
+            self.editor.load_unit(saved[1])
+        self.refresh_units()
+        if doc.exists:
+            self._remember_worker(doc.display)
+        pane = self.video_pane()
+        if pane is not None:  # the file's video, from its '# Source:' header
+            pane.show_for(doc.path, doc.subgraph.header("Source"))
+        if doc.read_only:
+            notify_text(self, f"{doc.display} opened read-only: {doc.read_only_reason}",
+                        severity="warning", timeout=8)
+
+    @work(thread=True, group="state")
+    def _remember_worker(self, display: str) -> None:
+        remember_file(self.workspace, display)
+
+    def refresh_units(self, keep: int | None = None) -> None:
+        """Re-check the open file and redraw its unit list with the markers."""
+        doc = self.doc
+        if doc is None:
+            return
+        if len(doc.units) > FULL_CHECK_LIMIT:  # a huge file: check it off the UI thread
+            self.units_pane.show(doc, self.file_diagnostics, doc.result.unit_spans, keep=keep)
+            self._check_file_worker(doc, keep)
+        else:
+            result, diags = self.session.file_diagnostics(doc)
+            self._show_units(doc, result, diags, keep)
+        self.update_title()
+
+    def _show_units(self, doc: Document, result, diags, keep: int | None) -> None:
+        if doc is not self.doc:
+            return
+        self.file_diagnostics = diags
+        self.units_pane.show(doc, diags, result.unit_spans, keep=keep)
+
+    @work(thread=True, exclusive=True, group="check-file")
+    def _check_file_worker(self, doc: Document, keep: int | None) -> None:
+        result, diags = self.session.file_diagnostics(doc)
+        self.post_message(FileChecked(doc, result, diags, keep))
+
+    @on(FileChecked)
+    def _file_checked(self, event: FileChecked) -> None:
+        self._show_units(event.doc, event.result, event.diagnostics, event.keep)
+
+    def open_path(self, path: Path) -> None:
+        """Open (or switch to) a subgraph file; the file is read in a worker."""
+        self._open_worker(Path(path))
+
+    @work(thread=True, exclusive=True, group="open")
+    def _open_worker(self, path: Path) -> None:
+        # never raises: an unreadable file opens read-only
+        self.post_message(Opened(self.session.open(path)))
+
+    # --- actions: guard ----------------------------------------------------
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        return not (self.saving and action in BUSY)
+
+    # --- editing -------------------------------------------------------------
+    def _writable(self) -> bool:
+        if self.doc is None:
+            self.notify("No file open: ctrl+o opens one, ctrl+t creates one", severity="warning")
+            return False
+        if self.doc.read_only:
+            notify_text(self, f"{self.doc.display} is read-only: {self.doc.read_only_reason}",
+                        severity="error")
+            return False
+        return True
+
+    def _checked_draft(self, quiet: bool):
+        """The editor's unit, checked; None (and a message) when it is empty or has errors."""
+        check = self.editor.revalidate()
+        if check is None or check.unit is None:
+            if not quiet:
+                self.notify("The unit is empty", severity="warning")
+            return None
+        if check.errors:
+            first = check.errors[0]
+            notify_text(self, f"The unit has {len(check.errors)} error(s), e.g. line "
+                        f"{first.line}: {first.message}. Fix them, or alt+r to revert.",
+                        severity="error", timeout=8)
+            return None
+        return check
+
+    def apply_draft(self, *, quiet: bool = False) -> bool:
+        """Put the editor's unit into the file (undoable). False when it has errors."""
+        if not self._writable():
+            return False
+        ed = self.editor
+        check = self._checked_draft(quiet)
+        if check is None:
+            return False
+        if not ed.dirty and ed.index is not None:
+            return True  # nothing changed
+        if ed.index is not None:
+            self.doc.replace_unit(ed.index, check.unit)
+            at = ed.index
+        else:
+            at = self.doc.add_unit(check.unit, ed.insert_at)
+        ed.load_unit(at)
+        self.selected = at
+        self.refresh_units(keep=at)
+        self._journal(durable=True)
+        if not quiet:
+            self.notify(f"Unit {at + 1} applied (ctrl+s saves, ctrl+z undoes)", timeout=3)
+        return True
+
+    def action_apply_unit(self) -> None:
+        self.apply_draft()
+
+    def _leave_draft(self) -> bool:
+        """Before the editor moves on: apply a changed draft; False if it cannot be."""
+        ed = self.editor
+        if not ed.dirty:
+            return True
+        check = ed.check
+        if check is not None and check.unit is None:
+            return True  # an emptied draft: nothing to keep
+        return self.apply_draft(quiet=True)
+
+    async def action_new_unit(self) -> None:
+        if not self._writable() or not self._leave_draft():
+            return
+        at = (self.selected + 1) if self.selected is not None else len(self.doc.units)
+        await self.editor.new_unit(at, focus=("in", 0, None, "label"))
+        self.update_title()
+
+    async def action_from_previous(self) -> None:
+        if not self._writable():
+            return
+        ed = self.editor
+        in_list = self.focused is self.units_pane.units_list
+        prev = self.selected if in_list else ed.previous_index()
+        if prev is None:
+            self.notify("There is no previous unit to start from", severity="warning")
+            return
+        if not self._leave_draft():
+            return
+        await ed.chain_from(prev)
+        self.update_title()
+
+    @on(EditUnit)
+    async def _edit_unit(self, message: EditUnit) -> None:
+        if self.doc is None or message.index >= len(self.doc.units):
+            return
+        if self.editor.index != message.index and not self._leave_draft():
+            return
+        self.selected = message.index
+        await self.editor.load_unit(message.index, focus=("in", 0, None, "label"))
+
+    @on(UnitHighlighted)
+    def _unit_highlighted(self, message: UnitHighlighted) -> None:
+        self.selected = message.index
+        unit = self.selected_unit
+        if unit is not None:
+            self.universal.show_provenance(unit, self.session.provenance(unit),
+                                           f"unit {message.index + 1}")
+
+    @on(ShowProvenance)
+    def _show_provenance(self, message: ShowProvenance) -> None:
+        unit = message.unit
+        self.universal.show_provenance(unit, self.session.provenance(unit) if unit else (),
+                                       message.title)
+
+    @on(DeleteUnit)
+    def _delete_unit(self, message: DeleteUnit) -> None:
+        if self.saving:
+            return
+        index = message.index
+        if not self._writable() or index >= len(self.doc.units):
+            return
+        self.doc.remove_unit(index)
+        self.editor.unit_removed(index)
+        self.refresh_units(keep=min(index, max(0, len(self.doc.units) - 1)))
+        self._journal(durable=True)
+        self.notify(f"Unit {index + 1} deleted (ctrl+z undoes)", timeout=3)
+
+    @on(MoveUnit)
+    def _move_unit(self, message: MoveUnit) -> None:
+        if self.saving or not self._writable():
+            return
+        index = message.index
+        to = self.doc.move_unit(index, message.delta)
+        if to != index:
+            self.editor.unit_moved(index, to)
+            self.refresh_units(keep=to)
+            self._journal(durable=True)
+
+    def _after_history(self, label: str | None, verb: str) -> None:
+        if label is None:
+            self.notify(f"Nothing to {verb.lower()}", timeout=2)
+            return
+        self.editor.units_changed()
+        self.refresh_units()
+        self._journal(durable=True)
+        notify_text(self, f"{verb}: {label}", timeout=2)
+
+    def action_undo(self) -> None:
+        if self._writable():
+            self._after_history(self.doc.undo(), "Undid")
+
+    def action_redo(self) -> None:
+        if self._writable():
+            self._after_history(self.doc.redo(), "Redid")
+
+    # --- saving ------------------------------------------------------------------
+    def action_save(self) -> None:
+        if not self._writable():
+            return
+        ed = self.editor
+        emptied = ed.check is not None and ed.check.unit is None
+        if ed.dirty and not emptied and not self.apply_draft(quiet=True):
+            return
+        doc = self.doc
+        if not doc.dirty:
+            notify_text(self, f"{doc.display}: no changes to save", timeout=2)
+            return
+        if doc.changed_on_disk(content=True):
+            self._ask_conflict(doc)
+            return
+        self._start_save([doc])
+
+    def _start_save(self, docs: list[Document], *, force: bool = False,
+                    quitting: bool = False) -> None:
+        self.saving = True
+        self._save_worker(docs, force, quitting)
+
+    @work(thread=True, exclusive=True, group="save")
+    def _save_worker(self, docs: list[Document], force: bool, quitting: bool) -> None:
+        saved: list[Saved] = []
+        failed: SaveFailed | None = None
+        for doc in docs:
+            try:
+                saved.append(Saved(doc, self.session.save(doc, force=force)))
+            except ConflictError:
+                failed = SaveFailed(doc, None)
+            except (OSError, ReadOnlyError) as exc:
+                failed = SaveFailed(doc, exc)
+            if failed is not None:
+                break
+        if not quitting:
+            self.session.warm()  # here, off the UI thread
+        for message in [*saved, failed or (AllSaved() if quitting else None)]:
+            if message is not None:
+                self.post_message(message)
+
+    @on(SaveFailed)
+    def _save_failed(self, event: SaveFailed) -> None:
+        self.saving = False
+        doc, exc = event.doc, event.error
+        if exc is None:
+            if doc is not self.doc:
+                self.show_document(doc)
+            self._ask_conflict(doc)
+        else:
+            reason = getattr(exc, "strerror", None) or str(exc)
+            notify_text(self, f"{doc.display}: not saved: {reason}", severity="error",
+                        timeout=10)
+
+    @on(Saved)
+    def _saved(self, event: Saved) -> None:
+        doc, report = event.doc, event.report
+        self.saving = False
+        self.last_save = report
+        self._warned_disk.discard(doc.display)
+        if self.journal is not None:
+            self.journal.clear(doc.display)
+        if doc is self.doc:
+            if self.editor.dirty:
+                self._journal(durable=True)
+            else:
+                self.editor.units_changed(new_if_gone=False)
+            self.refresh_units()
+        self.completions.clear()
+        self._refresh_universal()
+        self.universal.show_merge(merge_text(report))
+        notify_text(self, f"Saved {report.display}" + (
+            f"; {len(report.duplicates)} unit(s) already in the universal FOON"
+            if report.duplicates else ""), timeout=3)
+        self.update_title()
+
+    def _ask_conflict(self, doc: Document) -> None:
+        copy = conflict_copy_path(doc.path, conflict_stamp())
+        self.app.push_screen(conflict_dialog(doc.display, self.session.display(copy)),
+                             partial(self._resolve_conflict, doc, copy))
+
+    def _resolve_conflict(self, doc: Document, copy: Path, answer: str | None) -> None:
+        if answer == "overwrite":
+            self._start_save([doc], force=True)
+        elif answer == "keep-both":
+            self._keep_both_worker(doc, copy)
+        elif answer == "reload":
+            self._reload_worker(doc, f"{doc.display} reloaded from disk")
+
+    @work(thread=True, exclusive=True, group="reload")
+    def _keep_both_worker(self, doc: Document, copy: Path) -> None:
+        from ...parse import read_file
+
+        try:
+            doc.save_copy(copy)
+        except OSError as exc:
+            self.post_message(Reloaded(doc, error=f"{copy}: not written: "
+                                              f"{exc.strerror or exc}"))
+            return
+        shown = self.session.display(copy)
+        self._reload_now(doc)
+        self.session.merge(shown, read_file(copy, shown))
+        self.post_message(Reloaded(doc, f"Your version is in {shown}; {doc.display} now "
+                                        "holds theirs"))
+
+    @work(thread=True, exclusive=True, group="reload")
+    def _reload_worker(self, doc: Document, note: str) -> None:
+        self._reload_now(doc)
+        self.post_message(Reloaded(doc, note))
+
+    def _reload_now(self, doc: Document) -> None:
+        """Read ``doc`` again and merge it (in a worker)."""
+        doc.reload()
+        self.session.merge(doc.display, doc.result)
+        if self.journal is not None:
+            self.journal.clear(doc.display)
+
+    @on(Reloaded)
+    def _reloaded(self, event: Reloaded) -> None:
+        if event.error:
+            notify_text(self, event.error, severity="error")
+            return
+        doc = event.doc
+        self._warned_disk.discard(doc.display)
+        if doc is self.doc:
+            self.editor.bind(self.session, doc)
+            self.refresh_units()
+        self._refresh_universal()
+        if event.note:
+            notify_text(self, event.note, timeout=8)
+
+    def _check_disk(self) -> None:
+        doc = self.doc
+        if doc is None or self.saving or self._reloading() or not doc.exists \
+                or not doc.changed_on_disk():
+            return
+        if not doc.dirty and not self.editor.dirty:
+            self._reload_worker(doc, f"{doc.display} changed on disk and was reloaded")
+        elif doc.display not in self._warned_disk:
+            self._warned_disk.add(doc.display)
+            notify_text(self, f"{doc.display} changed on disk; saving will ask what to do",
+                        severity="warning", timeout=8)
+
+    def _reloading(self) -> bool:
+        return any(w.group == "reload" and not w.is_finished for w in self.workers)
+
+    # --- quitting ------------------------------------------------------------------
+    def unsaved(self) -> list[str]:
+        """The files with edits not yet saved (the quit dialog lists them)."""
+        names = [d.display for d in self.session.documents.values() if d.dirty and not d.read_only]
+        if self.doc is not None and self.editor.dirty and self.doc.display not in names:
+            names.append(self.doc.display)
+        return names
+
+    def discard_all(self) -> None:
+        if self.journal is not None:
+            for d in self.session.documents.values():
+                self.journal.clear(d.display)
+
+    def save_all(self) -> None:
+        """Apply the edited unit and save every modified file; AllSaved when done."""
+        if self.editor.dirty and not self.apply_draft(quiet=True):
+            return
+        self._start_save([d for d in self.session.documents.values()
+                          if d.dirty and not d.read_only], quitting=True)
+
+    # --- journal -------------------------------------------------------------
+    def _journal(self, *, durable: bool) -> None:
+        doc = self.doc
+        editors = self.query("#editor")  # none while the app shuts down
+        if self.journal is None or doc is None or doc.read_only or not editors:
+            return
+        ed = editors.first()
+        draft = draft_to_json(ed.draft, ed.index, ed.insert_at) if ed.dirty else None
+        text = doc.text() if doc.dirty else None
+        if text is None and draft is None:
+            self.journal.clear(doc.display)
+        else:
+            self.journal.record(doc.display, doc.path, doc.fingerprint, text, draft,
+                                durable=durable)
+        if self.journal.error:
+            notify_text(self, self.journal.error, severity="error", timeout=10)
+
+    @on(DraftChanged)
+    def _draft_changed(self) -> None:
+        if not self.query("#title-bar"):
+            return
+        self.update_title()
+        if self._journal_timer is not None:
+            self._journal_timer.stop()
+        self._journal_timer = self.set_timer(0.3, partial(self._journal, durable=False))
+
+    def restore(self, entries) -> None:
+        """Put back the journalled edits of ``entries`` and show the last one."""
+        shown = None
+        newest = {e.display: e for e in entries}  # oldest first: the last one wins
+        for e in entries:
+            if newest[e.display] is not e:  # another instance's older edits: kept beside
+                self._restore_beside(e)
+                continue
+            doc = self._restore_entry(e)
+            if doc is not None:
+                shown = doc
+                self.journal.adopt(e)
+        if shown is not None:
+            if shown is self.doc:
+                self.doc = None  # show it afresh, with its restored draft
+            self.show_document(shown)
+            self._journal(durable=True)
+            notify_text(self, f"Restored unsaved edits of {shown.display}; ctrl+s saves them",
+                        timeout=6)
+
+    def _restore_beside(self, entry) -> None:
+        """Older unsaved edits of a file another instance also had: a copy beside it."""
+        if entry.text is None:
+            self.journal.discard(entry)  # only a draft, superseded by the newer edits
+            return
+        copy = conflict_copy_path(entry.path, time.strftime(
+            "%Y%m%d-%H%M%S", time.localtime(entry.time)))
+        try:
+            from ...annotate.private import PrivateError, inside
+
+            if not inside(copy.parent, self.workspace.root):
+                raise PrivateError(f"{copy.parent} resolves outside the workspace")
+            copy.parent.mkdir(parents=True, exist_ok=True)
+            with open(copy, "x", encoding="utf-8") as f:  # never over an existing file
+                f.write(entry.text)
+        except OSError as exc:
+            notify_text(self, f"{copy}: not written: {exc.strerror or exc}", severity="error")
+            return
+        self.journal.discard(entry)
+        notify_text(self, f"Older unsaved edits of {entry.display} ({entry.when}) are in "
+                    f"{self.session.display(copy)}", timeout=10)
+
+    def _restore_entry(self, e) -> Document | None:
+        doc = self.session.documents.get(e.display)
+        if doc is None:
+            if e.path.exists():
+                doc = self.session.open(e.path)
+            else:
+                from ...parse import parse_text
+
+                dialect = parse_text(e.text or "", e.display).subgraph.dialect
+                doc = Document.new(e.path, e.display, dialect=dialect)
+                self.session.documents[e.display] = doc
+        if doc.read_only:
+            return None
+        if e.text is not None:
+            doc.restore(e.text)
+        if e.base is not None:
+            doc.fingerprint = e.base  # a change on disk since then is still a conflict
+        if e.draft is not None:
+            index = e.draft.get("index")
+            like = doc.units[index] if index is not None and index < len(doc.units) else None
+            draft = draft_from_json(e.draft, like)
+            self.drafts[doc.display] = (draft, index if like else None,
+                                        e.draft.get("insert_at"), True)
+        return doc
+
+    # --- files -----------------------------------------------------------------
+    def file_choices(self) -> list[tuple[str, Path, str]]:
+        """(shown name, path, note) of every subgraph file, and of new ones not saved."""
+        files = []
+        for p in self.session.subgraph_paths():
+            shown = self.session.display(p)
+            doc = self.session.documents.get(shown)
+            r = self.session.results.get(shown)
+            note = f"{len(r.subgraph.units)} units" if r is not None else ""
+            if doc is not None and doc.dirty:
+                note += " · modified"
+            files.append((shown, p, note))
+        for shown, doc in self.session.documents.items():
+            if not doc.exists and all(f[0] != shown for f in files):
+                files.append((shown, doc.path, "new, not saved"))
+        return files
+
+    def action_open_file(self) -> None:
+        self.app.push_screen(file_picker(self.file_choices()), self._picked)
+
+    def _picked(self, choice: str | None) -> None:
+        if choice == NEW:
+            self.action_new_file()
+        elif choice:
+            self.open_path(Path(choice))
+
+    def action_new_file(self) -> None:
+        folder = self.session.display(self.workspace.new_file_dir)
+        self.app.push_screen(NewFileScreen(folder, self.workspace.config.editor.dialect),
+                             self._create_file)
+
+    def _create_file(self, spec: dict | None) -> None:
+        if not spec:
+            return
+        try:
+            doc = self.session.new_document(spec["name"], source=spec["source"],
+                                            dialect=spec["dialect"])
+        except (FileExistsError, ValueError) as exc:
+            notify_text(self, str(exc), severity="error")
+            return
+        self.show_document(doc)
+        self.editor.focus_first()
+        notify_text(self, f"{doc.display} created; it is written on the first save", timeout=4)
+
+    @on(PickFile)
+    def _pick_file(self, event: PickFile) -> None:
+        event.stop()
+        picker = media_picker(event.title, event.files, root=event.root, current=event.current)
+        self.app.push_screen(picker, lambda v: event.chosen(Path(v) if v else None))
+
+    # --- search ------------------------------------------------------------------
+    @on(SearchRequested)
+    def action_run_search(self) -> None:
+        pane = self.search_pane
+        if not self.session.loaded:
+            pane.show_error("The universal FOON is still loading")
+            return
+        text = pane.goal_text
+        if not text:
+            pane.show_error("Type a goal first (F4 goes to the goal field)")
+            self.action_focus_pane("search")
+            return
+        pane.show_running(text)
+        self._search_worker(text, pane.algorithm, pane.kitchen)
+
+    @work(thread=True, exclusive=True, group="search")
+    def _search_worker(self, text: str, algorithm: str, kitchen: str | None) -> None:
+        from ...annotate.goals import goal_from_text
+        from ...search.goals import GoalError
+
+        try:
+            goal = goal_from_text(self.session, text)
+            result = self.session.search(goal, algorithm, kitchen)
+        except GoalError as exc:
+            self.post_message(SearchFailed(str(exc)))
+            return
+        except Exception as exc:  # noqa: BLE001 - a search bug must not take the editor down
+            self.post_message(SearchFailed(f"search failed: {exc}"))
+            return
+        self.post_message(SearchDone(result))
+
+    @on(SearchDone)
+    def _search_done(self, event: SearchDone) -> None:
+        self.search_pane.show_result(event.result)
+
+    @on(SearchFailed)
+    def _search_failed(self, event: SearchFailed) -> None:
+        self.search_pane.show_error(event.text)
+
+    # --- panes ---------------------------------------------------------------------
+    def action_focus_pane(self, name: str) -> None:
+        if name in ("search", "steps") and not self.side_visible:
+            self.action_toggle_pane("side")
+        if name == "units" and not self.units_visible:
+            self.action_toggle_pane("units")
+        # set_focus now, not focus() later: keys typed ahead go to the new pane
+        if name == "units":
+            self.set_focus(self.units_pane.units_list)
+        elif name == "editor":
+            self.editor.focus_first()
+        elif name == "search":
+            self.set_focus(self.query_one("#goal"))
+        elif name == "steps":
+            self.set_focus(self.search_pane.query_one("#steps"))
+
+    def action_toggle_pane(self, name: str) -> None:
+        if name in ("raw", "video"):
+            pane = self.editor.query_one("#raw") if name == "raw" else self.query_one(
+                "#video-pane")
+            pane.display = not pane.display
+            return
+        narrow = self._narrow
+        if name == "units":
+            self.units_visible = not self.units_visible
+            if narrow and self.units_visible:
+                self.side_visible = False
+        elif name == "side":
+            self.side_visible = not self.side_visible
+            if narrow:
+                self.units_visible = not self.side_visible
+        self._apply_layout(self.app.size.width)
+
+    @on(TogglePane)
+    def _toggle_pane(self, event: TogglePane) -> None:
+        event.stop()
+        if event.focus is None:
+            self.action_toggle_pane(event.name)
+            return
+        place = self.query_one(f"#{event.name}-pane")
+        if not place.display:
+            place.display = True
+        self.set_focus(event.focus)
+
+    def action_resize_pane(self, delta: int) -> None:
+        focused = self.focused
+        target = None
+        for pane_id in ("#units-pane", "#side"):
+            pane = self.query_one(pane_id)
+            if focused is not None and pane in focused.ancestors_with_self:
+                target = pane
+        if target is None:
+            target = self.query_one("#side" if self.side_visible else "#units-pane")
+        width = target.outer_size.width + delta
+        target.styles.width = max(20, min(width, self.app.size.width - 30))
+
+    def mount_video_pane(self, widget: Widget) -> None:
+        """Put another widget into the video pane's place under the editor and show it."""
+        pane = self.query_one("#video-pane")
+        pane.mount(widget)
+        pane.display = True
+
+
+def merge_text(report: SaveReport) -> Text:
+    """What the universal pane says about a save's merge."""
+    t = Text()
+    t.append(f"Saved {report.display}", style="bold green")
+    t.append(f": {report.units} units, {report.added} new to the universal FOON"
+             f" ({report.seconds * 1000:.1f} ms)")
+    for dup in report.duplicates:
+        t.append(f"\nunit {dup.unit_index + 1}: ", style="bold yellow")
+        t.append(dup.message(), style="yellow")
+    return t
+

@@ -1,0 +1,78 @@
+"""The completion vocabulary: ranking, the universal FOON's words plus the open file's,
+and the cache that follows the index and the open file."""
+
+from __future__ import annotations
+
+import pytest
+
+from foon_tui.annotate.completions import Completions, rank
+from foon_tui.annotate.session import Session
+from foon_tui.annotate.workspace import open_workspace
+from foon_tui.parse import parse_text
+from tests.helpers.app import demo_copy
+
+
+@pytest.mark.parametrize("query, first", [
+    ("", "egg"), ("e", "egg"), ("bo", "bow tie"), ("pan", "pancake"), ("fry", "frying pan"),
+    ("fyring", "frying pan"),
+])
+def test_rank_is_fuzzy_and_most_frequent_first(query, first):
+    counts = {"egg": 30, "eggplant": 2, "bowl": 20, "bow tie": 25, "frying pan": 5,
+              "pancake": 1}
+    assert rank(query, counts)[0] == first
+    assert rank("bo", counts)[:2] == ["bow tie", "bowl"]  # both prefixes: by frequency
+    assert rank("pan", counts)[:2] == ["pancake", "frying pan"]  # prefix, then a word's
+    assert rank("e", counts, first=["eggplant"])[0] == "eggplant"
+
+
+@pytest.fixture
+def session(tmp_path) -> Session:
+    s = Session(open_workspace(demo_copy(tmp_path)))
+    s.load()
+    return s
+
+
+def test_vocabulary_is_the_universal_foons_with_the_open_files_own_words(session):
+    c = Completions(session)
+    assert c.candidates("time") == ({}, [])
+    labels, first = c.candidates("labels")
+    assert labels["kettle"] >= 1 and first == []
+    assert "samovar" not in labels
+    doc = session.open(session.ws.path("subgraphs/green_tea.txt"))
+    unit = parse_text("//\nO1\tsamovar\t1\nS1\tfull\nM1\tbrew\t0:01\t0:02\n"
+                      "O1\tsamovar\t0\nS2\tempty\n//\n", "x.txt").subgraph.units[0]
+    doc.add_unit(unit, None)
+    c.doc = doc
+    assert c.candidates("labels")[0]["samovar"] == 0  # known before a save, used 0 times
+    assert c.candidates("relation")[0]["samovar"] == 0  # relations name objects
+    assert {"full", "empty"} <= set(c.candidates("states")[0])
+    assert c.candidates("motions")[0]["brew"] == 0
+
+
+def test_the_cache_follows_the_index_and_clear(session):
+    c = Completions(session)
+    first = c.vocabulary("motions")
+    assert c.vocabulary("motions") is first  # cached
+    session.generation += 1  # what a save or a merge does
+    again = c.vocabulary("motions")
+    assert again is not first and again == first
+    c.clear()
+    assert c.vocabulary("motions") is not again
+
+
+def test_goal_candidates_offer_the_open_files_outputs_first(session):
+    c = Completions(session)
+    counts, first = c.candidates("goal")
+    assert first == [] and len(counts) > 10
+    c.doc = session.open(session.ws.path("subgraphs/green_tea.txt"))
+    counts, first = c.candidates("goal")
+    assert first and all(f in counts for f in first)
+    last = c.doc.units[-1]
+    assert first[0] == session.describe_goal(last.outputs[0])
+
+
+def test_nothing_before_the_workspace_is_loaded(tmp_path):
+    s = Session(open_workspace(demo_copy(tmp_path)))
+    c = Completions(s)
+    assert c.candidates("labels") == ({}, [])
+    assert c.candidates("goal") == ({}, [])
