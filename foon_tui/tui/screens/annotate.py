@@ -247,6 +247,12 @@ class AnnotateScreen(VideoActions, Screen):
             return None
         return self.doc.units[self.selected]
 
+    def _selected_now(self) -> int | None:
+        """The unit under the list's cursor now (its UnitHighlighted may still be on its
+        way when a key typed right after the move arrives)."""
+        highlighted = self.units_pane.units_list.highlighted
+        return highlighted if highlighted is not None else self.selected
+
     @on(Opened)
     def _opened(self, event: Opened) -> None:
         self.show_document(event.doc)
@@ -384,7 +390,8 @@ class AnnotateScreen(VideoActions, Screen):
     async def action_new_unit(self) -> None:
         if not self._writable() or not self._leave_draft():
             return
-        at = (self.selected + 1) if self.selected is not None else len(self.doc.units)
+        selected = self._selected_now()
+        at = (selected + 1) if selected is not None else len(self.doc.units)
         await self.editor.new_unit(at, focus=("in", 0, None, "label"))
         self.update_title()
 
@@ -393,7 +400,7 @@ class AnnotateScreen(VideoActions, Screen):
             return
         ed = self.editor
         in_list = self.focused is self.units_pane.units_list
-        prev = self.selected if in_list else ed.previous_index()
+        prev = self._selected_now() if in_list else ed.previous_index()
         if prev is None:
             self.notify("There is no previous unit to start from", severity="warning")
             return
