@@ -4,7 +4,9 @@ The 0-1 program of :mod:`.optimal` on the goal's whole backward subgraph (every 
 since added objects let more units run), with one more variable ``k_o`` per object there
 that could be bought: ``k_o = 1`` puts ``o`` in the kitchen. Any object the goal's tree
 could use can be bought, raw or prepared (a bowl already holding pudding), except the
-dish itself: no object with the goal's label, in any state or container. It minimises the number of
+finished dish: no object with the goal's label and all of the goal's states, in any
+container (a raw egg may be bought for a boiled egg; fried rice in the pan may not be
+bought for fried rice in a bowl). It minimises the number of
 added objects, then the number of units, exactly (the same cycle cuts, with the added
 objects of a cycle counting as a way into it).
 """
@@ -15,6 +17,7 @@ import time
 from dataclasses import dataclass
 
 from .closure import backward
+from .identity import Identity
 from .optimal import DEFAULT_TIME_LIMIT, TreeProgram, solve_loop
 from .prepared import Kitchen, PreparedFoon
 
@@ -30,6 +33,11 @@ class Shopping:
     subgraph_objects: int
 
 
+def finished_dish(ident: Identity, goal: Identity) -> bool:
+    """Whether buying ``ident`` would be buying the goal: its label and all its states."""
+    return ident.label == goal.label and goal.states <= ident.states
+
+
 def shopping_list(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozenset[str],
                   time_limit: float = DEFAULT_TIME_LIMIT, solver=None) -> Shopping:
     deadline = time.perf_counter() + time_limit
@@ -38,8 +46,8 @@ def shopping_list(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
         return Shopping([], [], True, 0.0, 0.0, 1, 0)
     queued = p.queued(utensils)
     sub = backward(p, goal, k, queued, None)
-    label = p.views[goal].identity.label
-    items = [o for o in sub.objects if p.views[o].identity.label != label]
+    items = [o for o in sub.objects if not finished_dish(p.views[o].identity,
+                                                         p.views[goal].identity)]
     scale = len(sub.units) + 1
     prog = TreeProgram(p, goal, k, queued, sub, lambda u: 1.0, items, float(scale),
                        solver=solver, abs_gap=0.999)

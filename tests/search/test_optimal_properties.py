@@ -158,7 +158,7 @@ def test_shopping_list_is_the_fewest_items_then_units(units, kitchen_idx):
     objects = sorted({o for u in ref.units for o in u[1] + u[2]} - kitchen_keys, key=repr)
     for goal in _goal_items(ref):
         key = _key(goal)
-        buyable = [o for o in objects if o[0] != key[0]]
+        buyable = [o for o in objects if not (o[0] == key[0] and o[1] >= key[1])]
         r = suggest_items(prepared, goal, Kitchen(items), UTENSILS, RATES)
         expected = None
         for n in range(len(buyable) + 1):
@@ -176,5 +176,5 @@ def test_shopping_list_is_the_fewest_items_then_units(units, kitchen_idx):
         assert r.found and r.optimal and r.executable
         assert (len(r.extra_items), r.unit_count) == expected
         extra = {_key(KitchenItem(**o.model_dump())) for o in r.extra_items}
-        assert all(o[0] != key[0] for o in extra)
+        assert not any(o[0] == key[0] and o[1] >= key[1] for o in extra)
         assert check_tree(r.to_json(), universal, kitchen_keys | extra, UTENSILS, RATES) == []

@@ -104,8 +104,8 @@ def test_shopping_lists(world):
 
 
 def test_fried_rice_needs_two_items_not_one(world):
-    """No single object (other than the dish itself) lets the independent closure reach
-    fried rice: the shopping list's two items are the fewest."""
+    """No single object (other than the finished dish: its label and states) lets the
+    independent closure reach fried rice: the shopping list's two items are the fewest."""
     goal = next(g for g in world["goals"] if g.label == "fried rice")
     key = obj_key(json.loads(json.dumps(
         {"label": goal.label, "states": goal.states, "ingredients": goal.ingredients,
@@ -125,7 +125,7 @@ def test_fried_rice_needs_two_items_not_one(world):
     relevant = {k: v for k, v in world["universal"].items()
                 if any(o in seen for o in v[1])}
     for item in seen:
-        if item[0] == goal.label:
+        if item[0] == goal.label and item[1] >= key[1]:
             continue
         depths = min_depths(relevant, world["kitchen_keys"] | {item}, world["utensils"])
         assert depths.get(key, INF) == INF, item
