@@ -19,7 +19,7 @@ from typing import ClassVar
 from rich.segment import Segment
 from rich.style import Style
 from rich.text import Text
-from textual import events, work
+from textual import events, on, work
 from textual.binding import Binding
 from textual.geometry import Size
 from textual.message import Message
@@ -96,6 +96,16 @@ A plain `time<TAB>text` log is followed while another program writes it.
         def control(self) -> TimelogView:
             return self.view
 
+    class _Read(Message, bubble=False):
+        """The reading worker's result, back on the UI thread (only this view gets it)."""
+
+        def __init__(self, generation: int, snapshot: LogSnapshot | None,
+                     stamp: tuple[int, int, int] | None) -> None:
+            super().__init__()
+            self.generation = generation
+            self.snapshot = snapshot
+            self.stamp = stamp
+
     class Loaded(Message):
         """The log was (re)read: ``count`` cues, ``errors`` about bad lines."""
 
@@ -164,7 +174,12 @@ A plain `time<TAB>text` log is followed while another program writes it.
             snapshot, new_stamp = _read_log(path, tail, stamp)
         except Exception as exc:  # noqa: BLE001 - reported in the pane, never a traceback
             snapshot, new_stamp = LogSnapshot([], False, [f"{path}: {exc}"]), stamp
-        self.app.call_from_thread(self._apply, generation, snapshot, new_stamp)
+        self.post_message(self._Read(generation, snapshot, new_stamp))
+
+    @on(_Read)
+    def _read_done(self, event: _Read) -> None:
+        event.stop()
+        self._apply(event.generation, event.snapshot, event.stamp)
 
     def _apply(self, generation: int, snapshot: LogSnapshot | None,
                stamp: tuple[int, int, int] | None) -> None:
