@@ -185,3 +185,22 @@ def test_timelog_with_a_400_digit_time_is_a_timelog_error(tmp_path):
     srt.write_text("1\n" + "9" * 400 + ":00:00,000 --> 00:00:02,000\nhi\n\n")
     with pytest.raises(TimelogError, match=r"marks.srt:2: "):
         load_timelog(srt)
+
+
+def test_saving_a_symlinked_subgraph_updates_its_target(tmp_path):
+    # The TUI saves through annotate.document, which writes with foon_tui.atomic.
+    from foon_tui.annotate.document import Document
+
+    real = tmp_path / "elsewhere" / "omelette.txt"
+    real.parent.mkdir()
+    real.write_text("O\tegg\nM\tcrack\nO\tyolk\n//\n")
+    link = tmp_path / "omelette.txt"
+    link.symlink_to(real)
+    doc = Document.open(link)
+    unit = doc.units[0]
+    doc.replace_unit(0, unit.model_copy(update={"motion": unit.motion.model_copy(
+        update={"label": "beat", "raw": None})}))
+    doc.save()
+    assert link.is_symlink() and link.resolve() == real
+    assert "M\tbeat" in real.read_text()
+    assert [p.name for p in real.parent.iterdir()] == ["omelette.txt"]  # no temp left
