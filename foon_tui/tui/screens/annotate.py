@@ -569,8 +569,7 @@ class AnnotateScreen(VideoActions, Screen):
         try:
             doc.save_copy(copy)
         except OSError as exc:
-            self.post_message(Reloaded(doc, error=f"{copy}: not written: "
-                                              f"{exc.strerror or exc}"))
+            self.post_message(Reloaded(doc, error=f"{copy}: not written: {os_reason(exc)}"))
             return
         shown = self.session.display(copy)
         self._reload_now(doc)
@@ -701,7 +700,7 @@ class AnnotateScreen(VideoActions, Screen):
             with open(copy, "x", encoding="utf-8") as f:  # never over an existing file
                 f.write(entry.text)
         except OSError as exc:
-            notify_text(self, f"{copy}: not written: {exc.strerror or exc}", severity="error")
+            notify_text(self, f"{copy}: not written: {os_reason(exc)}", severity="error")
             return
         self.journal.discard(entry)
         notify_text(self, f"Older unsaved edits of {entry.display} ({entry.when}) are in "
