@@ -93,3 +93,27 @@ def test_an_edited_copy_gets_its_own_identity():
     assert render_object(edited, "unindexed") == ["O\tleek", "S\twhole"]
     u = unit("chop", [o], [o])
     assert u.key != u.model_copy(update={"motion": Motion(label="dice")}).key
+
+
+def test_thousands_of_identical_units_keep_one_copy_each_in_order():
+    # Issue 14 item 10: copies are an ordered set, so each duplicate costs O(1).
+    n = 4000
+    text = "".join(f"//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n"
+                   for i in range(n)) + "//\n"
+    units = parse_text(text, "same.txt").subgraph.units
+    index = UniversalIndex(units)
+    index.extend(units)  # the same copies again change nothing
+    assert len(index) == 1
+    prov = index.provenance(units[0])
+    assert [p.line for p in prov] == [2 + 6 * i for i in range(n)]
+    assert index.remove(units[0], prov[1]) and len(index.provenance(units[0])) == n - 1
+    assert index.remove_file("same.txt") == 1 and len(index) == 0
+    assert index.distinct() == (0, 0)
+
+
+def test_distinct_counts_agree_with_the_lookups(universal_file):
+    index = UniversalIndex(read_file(universal_file).subgraph.units)
+    objects, motions = index.distinct()
+    stats = index.stats()
+    assert (objects, motions) == (stats.objects, stats.motions)
+    assert index.distinct() == (objects, motions)  # now answered from the lookups

@@ -32,3 +32,23 @@ def test_non_ascii_tiny_floats_and_astral_characters():
 def test_lone_surrogates_fall_back_to_the_standard_encoder():
     value = {"label": "bad \ud800 half", "seconds": 2e-06}
     assert dumps(value) == json.dumps(value, indent=2)
+
+
+def test_search_json_is_what_json_dumps_writes_non_ascii_included(tmp_path, capsys):
+    from foon_tui.cli.dispatch import main
+
+    foon = tmp_path / "FOON.txt"
+    foon.write_text("//\nO\tcrème\nS\tfraîche\nM\tfouetter\nO\tcrème\nS\tfouettée 🍦\n//\n",
+                    encoding="utf-8")
+    (tmp_path / "kitchen.json").write_text(
+        '[{"label": "crème", "states": ["fraîche"], "ingredients": [], "container": null}]',
+        encoding="utf-8")
+    (tmp_path / "utensils.txt").write_text("")
+    goal = '{"label": "crème", "states": ["fouettée 🍦"], "ingredients": [], "container": null}'
+    assert main(["search", "--foon", str(foon), "--goal-json", goal, "--format", "json",
+                 "--no-cache"]) == 0
+    out = capsys.readouterr().out
+    data = json.loads(out)
+    assert data["units"][0]["outputs"][0]["states"] == ["fouettée 🍦"]
+    assert out == json.dumps(data, indent=2) + "\n"
+    assert out.isascii() and "\\u00e8" in out and "\\ud83c\\udf66" in out
