@@ -34,6 +34,7 @@ sys.path.insert(0, str(REPO / "benchmarks"))
 from synth import write
 
 from foon_tui import parse, scan
+from foon_tui.errors import paused_gc
 from foon_tui.files import expand_paths, load
 from foon_tui.index import UniversalIndex
 from foon_tui.merge import merged_subgraph
