@@ -15,9 +15,17 @@ never has to know a diagnostic: it only ever reads files that have none.
 
 from __future__ import annotations
 
+import re
+
+from .limits import MAX_ID_DIGITS
 from .model import FunctionalUnit, ObjectNode, Provenance
 from .parse import _CACHE_LIMIT, _OBJECTS, ParseResult, _good_id, _Parser, _split
 from .times import Reading
+
+# An object block as the fast path takes it: "O" or "O<digits>" then a tab field (or the
+# line's end), then "S" lines alike; ids as the full parser's _good_id takes them.
+_ID = f"[0-9]{{0,{MAX_ID_DIGITS}}}"
+_BLOCK = re.compile(f"O{_ID}(?:\t[^\n]*)?(?:\nS{_ID}(?:\t[^\n]*)?)*")
 
 # Object block text (without its leading "O") -> node, for blocks that read cleanly.
 _BLOCKS: dict[str, ObjectNode] = {}
@@ -131,13 +139,14 @@ def _objects(p: _Parser, text: str) -> tuple[ObjectNode, ...]:
 
 def _read_block(p: _Parser, piece: str) -> ObjectNode:
     """One object block, read by the full parser's methods; unusual blocks are refused."""
-    lines = ("O" + piece).split("\n")
-    key = "".join([raw + "\n" for raw in lines])
+    text = "O" + piece
+    key = text + "\n"  # the full parser's key: every line with its "\n"
     node = _OBJECTS.get(key)
     if node is not None:
         return node
-    if not _node_head(lines[0], "O") or not all(_node_head(s, "S") for s in lines[1:]):
+    if not _BLOCK.fullmatch(text):  # an O line, then S lines, with ids the parser takes
         raise _Unusual
+    lines = text.split("\n")
     states = []
     for raw in lines[1:]:
         state = p._state_cache.get(raw)

@@ -25,8 +25,8 @@ print(json.dumps({{"code": code, "heavy": heavy}}))
 """
 
 
-def _imported(*argv: str) -> tuple[int, list[str]]:
-    proc = subprocess.run([sys.executable, "-c", PROBE.format(heavy=HEAVY), *argv],
+def _imported(*argv: str, also: tuple[str, ...] = ()) -> tuple[int, list[str]]:
+    proc = subprocess.run([sys.executable, "-c", PROBE.format(heavy=HEAVY + also), *argv],
                           capture_output=True, text=True, timeout=120,
                           env={**os.environ, "CI": os.environ.get("CI", "")}, check=False)
     assert proc.returncode == 0, proc.stderr
@@ -42,13 +42,15 @@ def clean_file(tmp_path):
     return f
 
 
-def test_help_imports_nothing_heavy():
-    assert _imported("--help") == (0, [])
+def test_help_imports_nothing_heavy_not_even_the_search():
+    assert _imported("--help", also=("foon_tui.search",)) == (0, [])
 
 
 def test_validate_and_merge_of_clean_files_import_nothing_heavy(clean_file, tmp_path):
-    assert _imported("validate", str(clean_file)) == (0, [])
-    assert _imported("merge", str(clean_file), "-o", str(tmp_path / "out.txt")) == (0, [])
+    search = ("foon_tui.search",)
+    assert _imported("validate", str(clean_file), also=search) == (0, [])
+    assert _imported("merge", str(clean_file), "-o", str(tmp_path / "out.txt"),
+                     also=search) == (0, [])
 
 
 def test_search_imports_nothing_heavy(universal_dir):
