@@ -98,7 +98,7 @@ def test_an_edited_copy_gets_its_own_identity():
 def test_thousands_of_identical_units_keep_one_copy_each_in_order():
     # Issue 14 item 10: copies are an ordered set, so each duplicate costs O(1).
     n = 4000
-    text = "".join(f"//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n"
+    text = "".join("//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n"
                    for i in range(n)) + "//\n"
     units = parse_text(text, "same.txt").subgraph.units
     index = UniversalIndex(units)
