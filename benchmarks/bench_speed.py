@@ -51,10 +51,10 @@ def in_process(fn, runs: int) -> float:
     for _ in range(runs):
         clear_caches()
         gc.collect()
-        t = time.perf_counter()
-        with paused_gc():  # as the CLI runs every command
+        with paused_gc():  # as the CLI runs every command (and leaves without a collection)
+            t = time.perf_counter()
             fn()
-        times.append((time.perf_counter() - t) * 1000)
+            times.append((time.perf_counter() - t) * 1000)
     return statistics.median(times)
 
 
