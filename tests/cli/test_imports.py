@@ -43,11 +43,12 @@ def clean_file(tmp_path):
 
 
 def test_help_imports_nothing_heavy_not_even_the_search():
-    assert _imported("--help", also=("foon_tui.search",)) == (0, [])
+    assert _imported("--help", also=("foon_tui.search.retrieve", "foon_tui.search.optimal",
+                                     "foon_tui.parse")) == (0, [])
 
 
 def test_validate_and_merge_of_clean_files_import_nothing_heavy(clean_file, tmp_path):
-    search = ("foon_tui.search",)
+    search = ("foon_tui.search.retrieve", "foon_tui.search.optimal")
     assert _imported("validate", str(clean_file), also=search) == (0, [])
     assert _imported("merge", str(clean_file), "-o", str(tmp_path / "out.txt"),
                      also=search) == (0, [])
