@@ -7,6 +7,7 @@ costs a full layout of the screen (noticeable over ssh).
 
 from __future__ import annotations
 
+from textual.app import ComposeResult
 from textual.screen import Screen
 from textual.widgets import Footer
 
@@ -21,10 +22,14 @@ class QuietFooter(Footer):
             if binding.show
         )
 
+    def compose(self) -> ComposeResult:
+        # Record what is actually built, so a change skipped while the app had
+        # no focus (Footer does not rebuild then) is not mistaken for shown.
+        self._shown = self._signature(self.screen)
+        yield from super().compose()
+
     def bindings_changed(self, screen: Screen) -> None:
-        if self.is_attached and screen is self.screen and screen.app.app_focus:
-            signature = self._signature(screen)
-            if signature == self._shown and self._bindings_ready:
-                return
-            self._shown = signature
+        if (self.is_attached and screen is self.screen and self._bindings_ready
+                and self._signature(screen) == self._shown):
+            return
         super().bindings_changed(screen)

@@ -20,6 +20,7 @@ from textual import on
 from textual.app import ComposeResult
 from textual.await_complete import AwaitComplete
 from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.content import Content
 from textual.widget import Widget
 from textual.widgets import Checkbox, Input, Static
 
@@ -116,7 +117,8 @@ def _height(widget: Static, content) -> int | None:
     width = widget.content_region.width
     if width <= 0 or not widget.is_mounted:
         return None
-    return len(content.wrap(widget.app.console, width))
+    # Measured the way Textual lays the Static out, from the widget's own styles.
+    return Content.from_rich_text(content).get_height(widget.styles, width)
 
 
 def _expand(line: str, stop: int = 4) -> str:

@@ -21,6 +21,7 @@ from rich.style import Style
 from rich.text import Text
 from textual import events, on, work
 from textual.binding import Binding
+from textual.content import Content
 from textual.geometry import Size
 from textual.message import Message
 from textual.reactive import reactive
@@ -332,7 +333,7 @@ A plain `time<TAB>text` log is followed while another program writes it.
         line.append(stamp, time_style)
         line.append("  ", style)
         line.append(_one_line(cue.text), style)
-        strip = Strip(line.render(self.app.console), line.cell_len)
+        strip = Strip(Content.from_rich_text(line).render_segments(), line.cell_len)
         scroll_x = int(self.scroll_offset.x)
         return strip.crop(scroll_x, scroll_x + width).adjust_cell_length(width, style)
 
