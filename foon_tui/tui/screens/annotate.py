@@ -478,7 +478,10 @@ class AnnotateScreen(VideoActions, Screen):
         if not self._writable():
             return
         ed = self.editor
-        emptied = ed.check is not None and ed.check.unit is None
+        # Check the draft now: a restored draft's check may still be the last unit's
+        # (the editor rebuilds after the restore), and an emptied draft must not stop a save.
+        check = ed.revalidate() if ed.check is not None else None
+        emptied = check is not None and check.unit is None
         if ed.dirty and not emptied and not self.apply_draft(quiet=True):
             return
         doc = self.doc
