@@ -106,14 +106,25 @@ def _coverage(spans: list[tuple[float, float, str]], unknown: int, gap: float) -
             "gaps": gaps, "overlaps": overlaps}
 
 
+def known_spans(unit) -> list[tuple[float, float]]:
+    """A unit's (start, end) seconds where both are known and the end is not before."""
+    return [(s.start.seconds, s.end.seconds) for s in (unit.motion.spans if unit.motion else ())
+            if s.start.seconds is not None and s.end.seconds is not None
+            and s.end.seconds >= s.start.seconds]
+
+
+def unit_coverage(units: Sequence, gap: float) -> dict:
+    """Coverage of some units (e.g. a file being edited), without line numbers."""
+    spans = [(a, b, "") for u in units for a, b in known_spans(u)]
+    return _coverage(spans, sum(1 for u in units if not known_spans(u)), gap)
+
+
 def _spans(r: ParseResult) -> tuple[list[tuple[float, float, str]], int]:
     out = []
     unknown = 0
     for n, u in enumerate(r.subgraph.units):
         line = r.unit_spans[n][0] if n < len(r.unit_spans) else 0
-        known = [(s.start.seconds, s.end.seconds) for s in (u.motion.spans if u.motion else ())
-                 if s.start.seconds is not None and s.end.seconds is not None
-                 and s.end.seconds >= s.start.seconds]
+        known = known_spans(u)
         if not known:
             unknown += 1
         out += [(a, b, f"{r.path}:{line}") for a, b in known]
@@ -252,7 +263,3 @@ def timeline(spans: Iterable[tuple[float, float]], length: float, width: int = 6
             cover[i] += max(0.0, min(hi, b) - max(lo, a))
     return "".join("█" if c >= cell / 2 else ("▌" if c > 0 else "·") for c in cover)
 
-
-def file_spans(result: ParseResult) -> list[tuple[float, float]]:
-    """The known (start, end) seconds of a parsed file's units."""
-    return [(a, b) for a, b, _ in _spans(result)[0]]

@@ -26,6 +26,18 @@ class Exported:
         return b"\n".join(parts)
 
 
+def marked_goals(units: Iterable[FunctionalUnit]) -> list[Identity]:
+    """Search identities of the objects marked '!' (the indexed dialect's goal mark)."""
+    from ..search.identity import identity_of
+
+    seen: dict[Identity, None] = {}
+    for u in units:
+        for o in (*u.inputs, *u.outputs):
+            if o.marked:
+                seen.setdefault(identity_of(o), None)
+    return list(seen)
+
+
 def export(units: Sequence[FunctionalUnit], fmt: str, *, goals: Iterable[Identity] = (),
            rates: Mapping[str, float] | None = None, title: str = "FOON",
            clusters: bool = False, kitchen: Iterable[KitchenItem] = (),

@@ -176,6 +176,10 @@ class FoonApp(App):
                 yield SystemCommand(title, f"{s.help}  [{effective_keys(s, self.keymap_in_use)}]",
                                     partial(self._palette_run, target, s.action))
 
+        main = self.main_screen
+        for title, help_text, action in main.palette_commands():
+            yield SystemCommand(title, help_text, partial(self._palette_run, main, action))
+
     def _palette_run(self, target, action: str) -> None:
         self.call_later(target.run_action, action)
 

@@ -91,6 +91,8 @@ def run(args: argparse.Namespace) -> int:
         if args.goal or args.goal_json:
             goals = [goal_from_args(args, PreparedFoon(units))]
         elif args.to == "pddl":
+            from ...export.formats import marked_goals
+
             goals = marked_goals(units)
             if not goals:
                 return _fail("foon export: --to pddl needs a goal: give --goal/--goal-json, "
@@ -108,18 +110,6 @@ def run(args: argparse.Namespace) -> int:
     except FoonError as exc:
         print(f"foon export: {exc}", file=sys.stderr)
         return exc.exit_code
-
-
-def marked_goals(units) -> list:
-    """Search identities of the objects marked '!' (the indexed dialect's goal mark)."""
-    from ...search.identity import identity_of
-
-    seen: dict = {}
-    for u in units:
-        for o in (*u.inputs, *u.outputs):
-            if o.marked:
-                seen.setdefault(identity_of(o), None)
-    return list(seen)
 
 
 def write(fmt: str, units, output: str | None, *, inputs=(), **options) -> int:

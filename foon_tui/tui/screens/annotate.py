@@ -76,6 +76,7 @@ from ..widgets.video.pane import VideoPane
 from ..widgets.video.target import EditorTarget
 from .dialogs import conflict_dialog
 from .files import NEW, NewFileScreen, file_picker, media_picker
+from .handon import HandOnActions
 
 NARROW = 120  # below this many columns the side column is hidden by default
 BUSY = {"save", "undo", "redo", "apply_unit", "delete_unit", "move_unit"}  # not while saving
@@ -91,7 +92,7 @@ def notify_text(widget: Widget, message: str, **kwargs) -> None:
     widget.notify(message, markup=False, **kwargs)
 
 
-class AnnotateScreen(VideoActions, Screen):
+class AnnotateScreen(HandOnActions, VideoActions, Screen):
     BINDINGS = bindings(WORK) + bindings(VIDEO)
 
     def __init__(self, workspace: Workspace, session: Session, journal: Journal | None, *,

@@ -11,7 +11,7 @@ from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
-from textual.widgets import Input, OptionList, Select, Static
+from textual.widgets import ContentSwitcher, Input, OptionList, Select, Static, Tree
 from textual.widgets.option_list import Option
 
 from ....annotate.completions import CompletionSource
@@ -35,7 +35,8 @@ class SearchPane(Vertical):
 outputs of the open file first), pick the algorithm and the kitchen, then
 **Enter** or **F5**. The search runs in the background; the task tree lists each
 step with its motion's success rate. Selecting a step shows where its unit came
-from. A unit saved a moment ago is searched too.
+from. A unit saved a moment ago is searched too. The palette's "Search: task tree
+as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
 """
 
     def __init__(self, *, source: CompletionSource | None = None,
@@ -53,7 +54,11 @@ from. A unit saved a moment ago is searched too.
                          id="algorithm", compact=True)
             yield Select([], id="kitchen", compact=True, prompt="kitchen")
         yield Static(Text("Enter or F5 runs the search", style="dim"), id="search-summary")
-        yield OptionList(id="steps")
+        with ContentSwitcher(initial="steps", id="search-views"):
+            yield OptionList(id="steps")
+            tree: Tree = Tree(Text("no task tree yet", style="dim"), id="tree")
+            tree.show_root = True
+            yield tree
 
     # --- inputs ------------------------------------------------------------------
     @property
@@ -88,6 +93,45 @@ from. A unit saved a moment ago is searched too.
         if names:
             sel.value = current if current in names else names[0]
 
+    # --- views -------------------------------------------------------------------
+    @property
+    def showing_tree(self) -> bool:
+        return self.query_one("#search-views", ContentSwitcher).current == "tree"
+
+    def show_tree(self, on: bool = True) -> None:
+        """Show the task tree as a folding tree (``on``) or as the step list."""
+        self.query_one("#search-views", ContentSwitcher).current = "tree" if on else "steps"
+
+    def _fill_tree(self, result) -> None:
+        from ....export.tree import task_tree
+
+        tree = self.query_one("#tree", Tree)
+        tree.clear()
+        root = task_tree(result)
+        tree.root.set_label(self._label(root))  # labels are user text: Text, never markup
+        tree.root.data = root.step
+
+        def add(parent, node, depth: int) -> None:
+            for child in node.children:
+                if child.children:
+                    branch = parent.add(self._label(child), data=child.step,
+                                        expand=depth < 3)
+                    add(branch, child, depth + 1)
+                else:
+                    parent.add_leaf(self._label(child), data=child.step)
+
+        add(tree.root, root, 1)
+        tree.root.expand()
+
+    @staticmethod
+    def _label(node) -> Text:
+        t = Text(no_wrap=True, overflow="ellipsis")
+        t.append(node.text, style="bold" if node.kind == "unit" else "")
+        if node.note:
+            style = "red" if node.note in ("missing", "cycle") else "dim"
+            t.append(f"  [{node.note}]", style=style)
+        return t
+
     # --- results -----------------------------------------------------------------
     def show_running(self, goal: str) -> None:
         self.query_one("#search-summary", Static).update(
@@ -96,6 +140,7 @@ from. A unit saved a moment ago is searched too.
     def show_error(self, message: str) -> None:
         self.result = None
         self.query_one("#steps", OptionList).clear_options()
+        self.query_one("#tree", Tree).clear()
         self.query_one("#search-summary", Static).update(Text(message, style="bold red"))
 
     def show_result(self, result) -> None:
@@ -131,6 +176,7 @@ from. A unit saved a moment ago is searched too.
             t.append(", ".join(o.describe() for o in step.outputs))
             options.append(Option(t, id=f"step{n}"))
         steps.set_options(options)
+        self._fill_tree(result)
 
     @on(OptionList.OptionHighlighted, "#steps")
     def _step(self, event: OptionList.OptionHighlighted) -> None:
@@ -139,6 +185,14 @@ from. A unit saved a moment ago is searched too.
         i = event.option_index
         if i < len(units):
             self.post_message(ShowProvenance(units[i], f"step {i + 1}"))
+
+    @on(Tree.NodeHighlighted, "#tree")
+    def _tree_node(self, event: Tree.NodeHighlighted) -> None:
+        event.stop()
+        units = self.result.functional_units if self.result is not None else ()
+        n = event.node.data
+        if isinstance(n, int) and 1 <= n <= len(units):
+            self.post_message(ShowProvenance(units[n - 1], f"step {n}"))
 
     @on(Input.Submitted, "#goal")
     def _submitted(self, event: Input.Submitted) -> None:
