@@ -149,6 +149,11 @@ class AllSaved(Message):
 
 
 @dataclass(eq=False)
+class ChangedOnDisk(DocumentMessage):
+    """The watch found the open file changed on disk (its stat, taken in a worker)."""
+
+
+@dataclass(eq=False)
 class Reloaded(DocumentMessage):
     """The file was read again from disk; ``note`` is what to tell the user, ``error``
     why it could not be (a keep-both copy that was not written)."""

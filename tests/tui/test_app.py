@@ -239,8 +239,7 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         await settle(pilot)
         await type_in(pilot, ("motion", "end"), "1:31")
         await pilot.press("ctrl+s")
-        await settle(pilot)
-        assert app.screen.id == "conflict-dialog"
+        await until(pilot, lambda: app.screen.id == "conflict-dialog", "the conflict dialog")
         assert path.read_bytes() == theirs  # never overwritten without asking
         await pilot.click("#choice-keep-both")
         await settle(pilot)
@@ -268,8 +267,7 @@ async def test_a_copy_with_the_old_mtime_is_not_overwritten(tmp_path):
         os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
         await type_in(pilot, ("motion", "end"), "0:08")
         await pilot.press("ctrl+s")
-        await settle(pilot)
-        assert app.screen.id == "conflict-dialog"
+        await until(pilot, lambda: app.screen.id == "conflict-dialog", "the conflict dialog")
         assert path.read_bytes() == theirs
 
 
@@ -283,9 +281,8 @@ async def test_file_changed_on_disk_other_answers(tmp_path, answer):
         theirs = path.read_bytes() + b"# a note from a git pull\n"
         path.write_bytes(theirs)
         await type_in(pilot, ("motion", "end"), "0:08")
-        await pilot.press("ctrl+s")
-        await settle(pilot)
-        assert app.screen.id == "conflict-dialog"
+        await pilot.press("ctrl+s")  # the save worker finds the change on disk
+        await until(pilot, lambda: app.screen.id == "conflict-dialog", "the conflict dialog")
         await pilot.click(f"#choice-{answer}")
         await settle(pilot)
         data = path.read_bytes()
@@ -305,9 +302,9 @@ async def test_disk_change_without_local_edits_reloads(tmp_path):
         await settle(pilot)
         path = root / "subgraphs/green_tea.txt"
         path.write_bytes(path.read_bytes().replace(b"boil", b"heat"))
-        app.main_screen._check_disk()
-        await settle(pilot)
-        assert "heat" in [u.motion.label for u in app.main_screen.doc.units]
+        app.main_screen._check_disk()  # the stat runs in a worker, the reload in another
+        await until(pilot, lambda: "heat" in [u.motion.label for u in app.main_screen.doc.units],
+                    "the reload")
         assert "heat" in app.session.index.motions
 
 

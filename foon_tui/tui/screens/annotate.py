@@ -45,6 +45,7 @@ from ...errors import os_reason
 from ..keymap import VIDEO, WORK, bindings
 from ..messages import (
     AllSaved,
+    ChangedOnDisk,
     DeleteUnit,
     DirtyChanged,
     DraftChanged,
@@ -489,10 +490,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         if not doc.dirty:
             notify_text(self, f"{doc.display}: no changes to save", timeout=2)
             return
-        if doc.changed_on_disk(content=True):
-            self._ask_conflict(doc)
-            return
-        self._start_save([doc])
+        self._start_save([doc])  # a change on disk comes back as SaveFailed(doc, None)
 
     def _start_save(self, docs: list[Document], *, force: bool = False,
                     quitting: bool = False) -> None:
@@ -608,9 +606,22 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             notify_text(self, event.note, timeout=8)
 
     def _check_disk(self) -> None:
+        if self._watching():
+            self._stat_worker(self.doc)
+
+    def _watching(self) -> bool:
         doc = self.doc
-        if doc is None or self.saving or self._reloading() or not doc.exists \
-                or not doc.changed_on_disk():
+        return doc is not None and doc.exists and not self.saving and not self._reloading()
+
+    @work(thread=True, exclusive=True, group="watch")
+    def _stat_worker(self, doc: Document) -> None:
+        if doc.changed_on_disk():
+            self.post_message(ChangedOnDisk(doc))
+
+    @on(ChangedOnDisk)
+    def _changed_on_disk(self, event: ChangedOnDisk) -> None:
+        doc = event.doc
+        if doc is not self.doc or not self._watching():  # moved on while it was looked at
             return
         if not doc.dirty and not self.editor.dirty:
             self._reload_worker(doc, f"{doc.display} changed on disk and was reloaded")
