@@ -17,7 +17,6 @@ from textual.widget import Widget
 
 from ..model import FunctionalUnit
 
-
 # --- from widgets ----------------------------------------------------------------
 
 
@@ -65,6 +64,11 @@ class ShowProvenance(Message):
 
 class SearchRequested(Message):
     """The search pane asks for its search to be run in a worker."""
+
+
+class SuggestItemsRequested(Message):
+    """The search pane asks for its goal's shopping list (the fewest objects to add to
+    the kitchen) to be worked out in a worker."""
 
 
 @dataclass(eq=False)

@@ -63,6 +63,7 @@ from ..messages import (
     SearchFailed,
     SearchRequested,
     ShowProvenance,
+    SuggestItemsRequested,
     TogglePane,
     UnitHighlighted,
 )
@@ -799,6 +800,13 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     # --- search ------------------------------------------------------------------
     @on(SearchRequested)
     def action_run_search(self) -> None:
+        self._start_search(shopping=False)
+
+    @on(SuggestItemsRequested)
+    def _suggest_items(self) -> None:
+        self._start_search(shopping=True)
+
+    def _start_search(self, shopping: bool) -> None:
         pane = self.search_pane
         if not self.session.loaded:
             pane.show_error("The universal FOON is still loading")
@@ -809,16 +817,20 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             self.action_focus_pane("search")
             return
         pane.show_running(text)
-        self._search_worker(text, pane.algorithm, pane.kitchen)
+        self._search_worker(text, pane.algorithm, pane.kitchen, shopping)
 
     @work(thread=True, exclusive=True, group="search")
-    def _search_worker(self, text: str, algorithm: str, kitchen: str | None) -> None:
+    def _search_worker(self, text: str, algorithm: str, kitchen: str | None,
+                       shopping: bool = False) -> None:
         from ...annotate.goals import goal_from_text
         from ...search.goals import GoalError
 
         try:
             goal = goal_from_text(self.session, text)
-            result = self.session.search(goal, algorithm, kitchen)
+            if shopping:
+                result = self.session.suggest_items(goal, kitchen)
+            else:
+                result = self.session.search(goal, algorithm, kitchen)
         except GoalError as exc:
             self.post_message(SearchFailed(str(exc)))
             return

@@ -11,12 +11,21 @@ from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
-from textual.widgets import ContentSwitcher, Input, OptionList, Select, Static, Tree
+from textual.widgets import (
+    Button,
+    ContentSwitcher,
+    Input,
+    OptionList,
+    Select,
+    Static,
+    Tree,
+)
 from textual.widgets.option_list import Option
 
 from ....annotate.completions import CompletionSource
 from ....search import ALGORITHMS
-from ...messages import SearchRequested, ShowProvenance
+from ....search.render import proof
+from ...messages import SearchRequested, ShowProvenance, SuggestItemsRequested
 from ..editor.completion import CompletingInput
 from ..universal.pane import short_path
 
@@ -37,6 +46,11 @@ outputs of the open file first), pick the algorithm and the kitchen, then
 step with its motion's success rate. Selecting a step shows where its unit came
 from. A unit saved a moment ago is searched too. The palette's "Search: task tree
 as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
+
+**optimal** proves the fewest-unit tree within 0.2 s ("optimal ✓"), or shows the best
+found and its gap. A tree the other algorithms find but that cannot run (it has a
+cycle) is marked "✗ cannot run". When nothing can be made, **Suggest items** lists the
+fewest objects to add to the kitchen, and the tree they allow.
 """
 
     def __init__(self, *, source: CompletionSource | None = None,
@@ -54,6 +68,9 @@ as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
                          id="algorithm", compact=True)
             yield Select([], id="kitchen", compact=True, prompt="kitchen")
         yield Static(Text("Enter or F5 runs the search", style="dim"), id="search-summary")
+        suggest = Button("Suggest items to add", id="suggest", compact=True)
+        suggest.display = False
+        yield suggest
         with ContentSwitcher(initial="steps", id="search-views"):
             yield OptionList(id="steps")
             tree: Tree = Tree(Text("no task tree yet", style="dim"), id="tree")
@@ -134,11 +151,13 @@ as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
 
     # --- results -----------------------------------------------------------------
     def show_running(self, goal: str) -> None:
+        self.query_one("#suggest", Button).display = False
         self.query_one("#search-summary", Static).update(
             Text(f"Searching for {goal}…", style="italic"))
 
     def show_error(self, message: str) -> None:
         self.result = None
+        self.query_one("#suggest", Button).display = False
         self.query_one("#steps", OptionList).clear_options()
         self.query_one("#tree", Tree).clear()
         self.query_one("#search-summary", Static).update(Text(message, style="bold red"))
@@ -153,16 +172,29 @@ as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
             summary.append(f"{result.unit_count} units · depth {result.depth} · "
                            f"avg success {'?' if avg is None else f'{avg:.3f}'} · "
                            f"{result.expanded} expanded · {result.seconds * 1000:.1f} ms")
+            if result.objective is not None:
+                summary.append(f" · {proof(result)}",
+                               style="bold green" if result.optimal else "yellow")
+            elif not result.executable:
+                summary.append(" · ✗ cannot run (a cycle)", style="bold yellow")
+            if result.extra_items:
+                summary.append("\nadd to the kitchen: ", style="bold yellow")
+                summary.append("; ".join(o.describe() for o in result.extra_items))
             if result.unknown_motions:
                 summary.append(f"\nno rate for: {', '.join(result.unknown_motions)}",
                                style="yellow")
         else:
             summary.append("✗ not found", style="bold red")
+            if result.objective is not None:
+                summary.append(f" · {proof(result)}", style="bold")
             summary.append(f" · {result.expanded} expanded · {result.seconds * 1000:.1f} ms")
             if result.missing:
                 summary.append("\nmissing: ", style="bold")
                 summary.append("; ".join(m.describe() for m in result.missing))
         self.query_one("#search-summary", Static).update(summary)
+        # The shopping list is offered when nothing can be made (and not asked yet).
+        self.query_one("#suggest", Button).display = (
+            not result.found and result.extra_items is None)
         options = []
         for n, step in enumerate(result.units, 1):
             t = Text(no_wrap=True, overflow="ellipsis")
@@ -193,6 +225,11 @@ as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
         n = event.node.data
         if isinstance(n, int) and 1 <= n <= len(units):
             self.post_message(ShowProvenance(units[n - 1], f"step {n}"))
+
+    @on(Button.Pressed, "#suggest")
+    def _suggest(self, event: Button.Pressed) -> None:
+        event.stop()
+        self.post_message(SuggestItemsRequested())
 
     @on(Input.Submitted, "#goal")
     def _submitted(self, event: Input.Submitted) -> None:
