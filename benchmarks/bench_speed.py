@@ -2,9 +2,9 @@
 
 Every figure is measured in this run, next to the baseline from this run: a whole
 Python process that reads FOON.txt and splits it into lines. Whole-process figures are
-CPU time (user + system) of the child, median of ``--runs``; in-process ones are wall
-time with the node caches cleared before every run and the cyclic GC paused, as the CLI
-runs a command.
+CPU time (user + system) of the child, median of ``--runs``; in-process ones are CPU
+time of this process with the node caches cleared before every run and the cyclic GC
+paused, as the CLI runs a command.
 
     python benchmarks/bench_speed.py [--data ../shared/foon-data] [--runs 7]
     python benchmarks/bench_speed.py --million      also the 1M-unit run (minutes, ~GBs)
@@ -52,9 +52,9 @@ def in_process(fn, runs: int) -> float:
         clear_caches()
         gc.collect()
         with paused_gc():  # as the CLI runs every command (and leaves without a collection)
-            t = time.perf_counter()
+            t = time.process_time()  # CPU: on a shared machine wall time measures the others
             fn()
-            times.append((time.perf_counter() - t) * 1000)
+            times.append((time.process_time() - t) * 1000)
     return statistics.median(times)
 
 
@@ -106,7 +106,7 @@ def main() -> int:
     print("baseline")
     row("python reads and splits FOON.txt (whole process)", base, "ms CPU")
 
-    print("in process")
+    print("in process (CPU ms, median)")
     raw = universal.read_bytes()
     row("universal parse+index (target <= 30)",
         in_process(lambda: UniversalIndex(parse.parse_bytes(raw, str(universal)).subgraph.units),
