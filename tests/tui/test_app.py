@@ -198,6 +198,7 @@ async def test_search_uses_the_unit_just_saved(tmp_path):
         result = app.main_screen.search_pane.result
         assert not result.found and result.algorithm == "ids"
         assert "missing:" in str(app.query_one("#search-summary").render())
+        assert "blocked by " in str(app.query_one("#search-summary").render())
 
 
 async def test_saving_a_unit_the_universal_already_has_names_its_source(tmp_path):
@@ -250,8 +251,8 @@ async def test_file_changed_on_disk_keep_both(tmp_path):
         assert "M12\tboil\t0:10\t1:31" in mine and "0:02\t0:09" in mine
         assert "0:03\t0:09" in app.main_screen.doc.text()  # the app now shows theirs
         assert not app.main_screen.doc.dirty
-        # both files are in the universal FOON
-        assert app.session.display(copies[0]) in app.session.results
+        # the copy is kept out of the universal FOON and of validation
+        assert app.session.display(copies[0]) not in app.session.results
 
 
 async def test_a_copy_with_the_old_mtime_is_not_overwritten(tmp_path):

@@ -38,7 +38,7 @@ from ...annotate.document import ConflictError, Document, ReadOnlyError, conflic
 from ...annotate.editing import FULL_CHECK_LIMIT
 from ...annotate.journal import Journal, draft_from_json, draft_to_json
 from ...annotate.session import SaveReport, Session
-from ...annotate.state import initial_file, remember_file
+from ...annotate.state import StateStore, initial_file
 from ...annotate.trust import PlayerLaunch
 from ...annotate.workspace import Workspace
 from ...errors import os_reason
@@ -111,6 +111,9 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.watch_interval = watch_interval
         self.launch = launch  # how mpv is run, as the workspace's trust allows
         self.timings = timings if timings is not None else {}
+        # What the workspace remembers (.foon/state.json): a bad file is only a notice.
+        self.state_store = StateStore(workspace)
+        self.state_store.load()
         self.doc: Document | None = None
         self.saving = False
         self.selected: int | None = None
@@ -149,6 +152,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         target = EditorTarget(lambda: self.editor, lambda: self.doc)
         return VideoPane(ws.config.video, root=ws.root, video_dirs=ws.video_dirs(),
                          log_dirs=ws.log_dirs(), target=target, headless=self.video_headless,
+                         memory=self.state_store,
                          launch=self.launch)
 
     def on_mount(self) -> None:
@@ -285,7 +289,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
 
     @work(thread=True, group="state")
     def _remember_worker(self, display: str) -> None:
-        remember_file(self.workspace, display)
+        self.state_store.remember_file(display)
 
     def refresh_units(self, keep: int | None = None) -> None:
         """Re-check the open file and redraw its unit list with the markers."""
@@ -567,16 +571,15 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
 
     @work(thread=True, exclusive=True, group="reload")
     def _keep_both_worker(self, doc: Document, copy: Path) -> None:
-        from ...parse import read_file
+        from ...annotate.conflicts import keep_both
 
-        try:
-            doc.save_copy(copy)
+        try:  # into .foon/conflicts/: never merged or validated as a subgraph
+            keep_both(doc, copy, self.workspace.root)
         except OSError as exc:
             self.post_message(Reloaded(doc, error=f"{copy}: not written: {os_reason(exc)}"))
             return
         shown = self.session.display(copy)
         self._reload_now(doc)
-        self.session.merge(shown, read_file(copy, shown))
         self.post_message(Reloaded(doc, f"Your version is in {shown}; {doc.display} now "
                                         "holds theirs"))
 

@@ -191,13 +191,15 @@ fewest objects to add to the kitchen, and the tree they allow.
             if result.missing:
                 summary.append("\nmissing: ", style="bold")
                 summary.append("; ".join(m.describe() for m in result.missing))
+            if result.blocked_by is not None:  # which unit led the search there
+                summary.append("\n" + result.blocked_by.describe(), style="yellow")
         self.query_one("#search-summary", Static).update(summary)
         # The shopping list is offered when nothing can be made (and not asked yet).
         self.query_one("#suggest", Button).display = (
             not result.found and result.extra_items is None)
         options = []
         for n, step in enumerate(result.units, 1):
-            t = Text(no_wrap=True, overflow="ellipsis")
+            t = Text()  # wraps: a step's objects are read in full, never cut
             t.append(f"{n:>2} ", style="dim")
             t.append(step.motion, style="bold")
             t.append(f" {_rate(step.success_rate)}", style="cyan")

@@ -40,10 +40,19 @@ from ....video.controller import (
     list_media,
     list_videos,
 )
+from ....video.locate import VideoChoice, resolve_video
 from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
 from ....video.timelog import TimelogError, append_mark, marks_path_for
 from ...messages import PickFile, TogglePane
 from .timelog_view import TimelogView
+
+
+class VideoMemory(Protocol):
+    """Where the video chosen for each file is remembered (annotate.state.StateStore)."""
+
+    def chosen_video(self, display: str) -> Path | None: ...
+
+    def choose_video(self, display: str, video: Path | None) -> str | None: ...
 
 
 class MarkTarget(Protocol):
@@ -153,6 +162,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         id: str | None = "video",
         classes: str | None = None,
         launch: PlayerLaunch | None = None,
+        memory: VideoMemory | None = None,
     ) -> None:
         super().__init__(id=id, classes=classes)
         self.settings = settings or VideoSection()
@@ -173,6 +183,8 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self.timelog: Path | None = None
         self.subgraph: Path | None = None
         self._chosen_video: dict[Path | None, Path] = {}
+        self.memory = memory  # the videos chosen per file, kept across restarts
+        self.choice: VideoChoice | None = None  # the open file's video, or why it has none
         self._chosen_log: dict[Path | None, Path] = {}
         self._log_info = ""
         self._tasks: set[asyncio.Task[Any]] = set()
@@ -223,16 +235,30 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     # ------------------------------------------------------------------ which files
 
     def show_for(self, subgraph: Path | None, sources: Iterable[str] = ()) -> None:
-        """Find and load the video and log for a subgraph file (its ``# Source:`` values)."""
+        """Find and load the video and log for a subgraph file (its ``# Source:`` values):
+        the file's one video, or none (then what plays is unloaded and marks are refused)."""
         self.subgraph = subgraph.resolve() if subgraph is not None else None
-        video = self._chosen_video.get(self.subgraph) or find_video(
+        chosen = self._chosen_video.get(self.subgraph)
+        if chosen is None and self.memory is not None and self.subgraph is not None:
+            chosen = self.memory.chosen_video(self._rel(self.subgraph))
+        self._use_choice(resolve_video(
             sources=list(sources),
             subgraph_path=self.subgraph,
             root=self.root,
             video_dirs=self.video_dirs,
             settings=self.settings,
-        )
-        self._use_video(video)
+            chosen=chosen,
+        ))
+
+    def _rel(self, path: Path) -> str:
+        try:
+            return path.relative_to(self.root).as_posix()
+        except ValueError:
+            return str(path)
+
+    def _use_choice(self, choice: VideoChoice) -> None:
+        self.choice = choice
+        self._use_video(choice.video)
 
     def _use_video(self, video: Path | None) -> None:
         log = self._chosen_log.get(self.subgraph) or find_timelog(
@@ -254,14 +280,23 @@ reaction offset from `foon.toml`), in the file's own time syntax.
             # Only now, with something to play, is a missing mpv worth a message.
             self.state = self.controller.probe()
         self._render_status()
-        if video is not None and self.state.status != "not-installed":
-            self._spawn(self.controller.open(video), f"opening {video.name}")
+        choice = self.choice if self.choice is not None and self.choice.video == video \
+            else VideoChoice(video, "chosen", "chosen for this file")
+        if video is None:
+            self._spawn(self.controller.use(choice), "unloading the video")
+            self.notify(choice.reason, timeout=6, markup=False)
+        elif self.state.status != "not-installed":
+            self._spawn(self.controller.use(choice), f"opening {video.name}")
 
     def choose_video(self, path: Path | None) -> None:
         if path is None:
             return
         self._chosen_video[self.subgraph] = path.resolve()
-        self._use_video(path.resolve())
+        if self.memory is not None and self.subgraph is not None:
+            problem = self.memory.choose_video(self._rel(self.subgraph), path.resolve())
+            if problem:
+                self.notify(problem, severity="warning", timeout=6, markup=False)
+        self._use_choice(VideoChoice(path.resolve(), "chosen", "chosen for this file"))
 
     def choose_log(self, path: Path | None) -> None:
         if path is None:
@@ -449,16 +484,22 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     async def mark(self, which: Literal["start", "end"]) -> str:
         """Set the target's start or end from the playhead; returns the text written."""
         target = self._need_target()
-        playhead = await self.controller.playhead()
+        # Refused while the open file has no video: the mark would go to the wrong file.
+        if self.video is None and self.choice is not None and not self.choice.found:
+            raise MarkRefused(self.choice.reason)
+        playhead = await self.controller.mark_playhead()
         start, end = target.times()
         offset = self.settings.reaction_offset_ms
         mark = make_mark(which, playhead, offset_ms=offset, fmt=target.time_format(),
                          reading=target.time_reading(), start=start, end=end)
         target.set_time(which, mark.text)
-        self.notify(f"Marked {mark.describe(offset)}", timeout=2)
-        assert playhead is not None
+        if mark.end is not None:  # a start after the old end: the end follows it
+            target.set_time("end", mark.end)
+        self.notify(f"Marked {mark.describe(offset)}", timeout=3, markup=False)
+        unit = getattr(target, "unit_number", lambda: None)()
         await self._log_mark(mark_seconds(playhead, offset),
-                             f"{target.describe()} {which} {mark.text}")
+                             f"{target.describe()} {which} {mark.text}",
+                             file=self._rel(self.subgraph) if self.subgraph else None, unit=unit)
         return mark.text
 
     async def _do_note(self) -> None:
@@ -478,14 +519,15 @@ reaction offset from `foon.toml`), in the file's own time syntax.
             return None
         return marks_path_for(video)
 
-    async def _log_mark(self, seconds: float, text: str, *, force: bool = False) -> bool:
+    async def _log_mark(self, seconds: float, text: str, *, force: bool = False,
+                        file: str | None = None, unit: int | None = None) -> bool:
         if not (self.settings.marks_log or force):
             return False
         path = self.marks_log()
         if path is None:
             return False
         try:
-            await asyncio.to_thread(append_mark, path, seconds, text)
+            await asyncio.to_thread(append_mark, path, seconds, text, file=file, unit=unit)
         except TimelogError as exc:
             self.notify(str(exc), severity="error", timeout=8, markup=False)
             return False

@@ -54,6 +54,11 @@ class EditorTarget:
     def time_reading(self) -> Reading:
         return time_reading(self._doc_now())
 
+    def unit_number(self) -> int | None:
+        """The 1-based unit the marks go to (None: a new unit), for the marks log."""
+        index = self._editor().index
+        return index + 1 if index is not None else None
+
     def describe(self) -> str:
         editor = self._editor()
         doc = self._doc_now()
