@@ -175,3 +175,10 @@ class SearchDone(Message):
 
 class SearchFailed(Failed):
     """A search could not run: an unknown or ambiguous goal, or a bug."""
+
+
+@dataclass(eq=False)
+class WorkspaceChanged(Message):
+    """Files of the workspace were added, changed or deleted on disk (the watcher)."""
+
+    changes: object  # annotate.session.WorkspaceChanges

@@ -21,6 +21,7 @@ editor field; a mark goes into the edited unit through
 
 from __future__ import annotations
 
+import threading
 import time
 from functools import partial
 from pathlib import Path
@@ -66,6 +67,7 @@ from ..messages import (
     SuggestItemsRequested,
     TogglePane,
     UnitHighlighted,
+    WorkspaceChanged,
 )
 from ..widgets.editor.completion import SuggestionList
 from ..widgets.editor.unit_editor import UnitEditor, update_if_changed
@@ -125,6 +127,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.units_visible = True
         self.side_visible = True
         self._narrow = False
+        self._watch_stop: threading.Event | None = None
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -222,6 +225,44 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             return
         self.post_message(Loaded(report, pending))  # the app offers the journal
 
+    def _start_watching(self) -> None:
+        if self.watch_interval and self._watch_stop is None:
+            self._watch_stop = threading.Event()
+            self._watch_worker(self._watch_stop)
+
+    @work(thread=True, group="watch")
+    def _watch_worker(self, stop: threading.Event) -> None:
+        """New, changed and deleted subgraphs and kitchens, picked up while the app runs."""
+        from ...annotate.watch import WorkspaceWatcher
+
+        try:
+            for _batch in WorkspaceWatcher(self.workspace).changes(stop):
+                changes = self.session.refresh()
+                if changes or changes.problems:
+                    self.post_message(WorkspaceChanged(changes))
+        except (OSError, RuntimeError) as exc:  # e.g. no inotify watches left
+            self.post_message(LoadFailed(f"{self.workspace.root}: not watching for new "
+                                         f"files: {exc}"))
+
+    def on_unmount(self) -> None:
+        if self._watch_stop is not None:
+            self._watch_stop.set()
+
+    @on(WorkspaceChanged)
+    def _workspace_changed(self, event: WorkspaceChanged) -> None:
+        changes = event.changes
+        for problem in changes.problems:
+            notify_text(self, problem, severity="error", timeout=10)
+        if not changes:
+            return
+        self.completions.clear()
+        self._refresh_universal()
+        self.search_pane.set_kitchens(self.session.kitchen_names)
+        if self.doc is not None:
+            self.editor.revalidate()
+            self.refresh_units()
+        notify_text(self, f"Picked up {changes.describe()}", timeout=4)
+
     @on(LoadFailed)
     def _load_failed(self, event: LoadFailed) -> None:
         notify_text(self, event.text, severity="error", timeout=15)
@@ -241,6 +282,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             self.refresh_units()
         for note in self.workspace.notes:
             self.log(note)
+        self._start_watching()
 
     def _refresh_universal(self) -> None:
         with self.session.lock:
