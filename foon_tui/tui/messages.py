@@ -178,6 +178,13 @@ class SearchFailed(Failed):
 
 
 @dataclass(eq=False)
+class OpenStep(Message):
+    """Enter on a search step: open its unit in its file (and its moment in the video)."""
+
+    step: object  # search.Step
+
+
+@dataclass(eq=False)
 class WorkspaceChanged(Message):
     """Files of the workspace were added, changed or deleted on disk (the watcher)."""
 

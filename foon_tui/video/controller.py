@@ -427,13 +427,15 @@ class VideoController:
 
     # ------------------------------------------------------------------ files
 
-    async def use(self, choice: VideoChoice) -> None:
-        """Play the open file's video, or unload what plays when the file has none."""
+    async def use(self, choice: VideoChoice, start: float | None = None) -> None:
+        """Play the open file's video (at ``start``), or unload what plays when it has none."""
         self._choice = choice
         if choice.video is None:
             await self.unload()
         else:
             await self.open(choice.video)
+            if start is not None:
+                await self.seek_to(start)
 
     async def unload(self) -> None:
         """Stop playback and unload the file, so no other file's video stays up to mark."""

@@ -56,6 +56,7 @@ from ..messages import (
     LoadFailed,
     MoveUnit,
     Opened,
+    OpenStep,
     PickFile,
     Reloaded,
     Saved,
@@ -128,6 +129,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.side_visible = True
         self._narrow = False
         self._watch_stop: threading.Event | None = None
+        self._jump = None  # a search step's unit to show once its file is open
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -248,6 +250,34 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         if self._watch_stop is not None:
             self._watch_stop.set()
 
+    @on(OpenStep)
+    def _open_step(self, event: OpenStep) -> None:
+        from ...annotate.step_unit import StepNotFound, step_unit
+
+        src = event.step.source
+        try:
+            with self.session.lock:
+                self._jump = step_unit(src.file, src.line, self.session.results)
+        except StepNotFound as exc:
+            notify_text(self, str(exc), severity="warning", timeout=6)
+            return
+        jump = self._jump
+        if self.doc is None or self.doc.display != jump.display:
+            self.open_path(self.workspace.path(jump.display))  # show_document lands there
+            return
+        self._jump = None
+        if self.editor.dirty:  # never drop what is being typed
+            notify_text(self, "apply (ctrl+r) or undo the unit being edited, then press "
+                        "Enter on the step again", severity="warning", timeout=6)
+            return
+        if jump.unit < len(self.doc.units):
+            self.selected = jump.unit
+            self.editor.load_unit(jump.unit)
+            self.refresh_units(keep=jump.unit)
+        pane = self.video_pane()
+        if pane is not None and jump.start is not None and pane.video is not None:
+            pane.seek_unit(jump.start)
+
     @on(WorkspaceChanged)
     def _workspace_changed(self, event: WorkspaceChanged) -> None:
         changes = event.changes
@@ -322,9 +352,17 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.refresh_units()
         if doc.exists:
             self._remember_worker(doc.display)
+        jump, self._jump = self._jump, None
+        if jump is not None and jump.display == doc.display and jump.unit < len(doc.units):
+            self.selected = jump.unit
+            self.editor.load_unit(jump.unit)
+            self.refresh_units(keep=jump.unit)
+        else:
+            jump = None
         pane = self.video_pane()
-        if pane is not None:  # the file's video, from its '# Source:' header
-            pane.show_for(doc.path, doc.subgraph.header("Source"))
+        if pane is not None:  # the file's video, and the step's moment in it
+            pane.show_for(doc.path, doc.subgraph.header("Source"),
+                          start=jump.start if jump is not None else None)
         if doc.read_only:
             notify_text(self, f"{doc.display} opened read-only: {doc.read_only_reason}",
                         severity="warning", timeout=8)

@@ -25,7 +25,7 @@ from textual.widgets.option_list import Option
 from ....annotate.completions import CompletionSource
 from ....search import ALGORITHMS
 from ....search.render import proof
-from ...messages import SearchRequested, ShowProvenance, SuggestItemsRequested
+from ...messages import OpenStep, SearchRequested, ShowProvenance, SuggestItemsRequested
 from ..editor.completion import CompletingInput
 from ..universal.pane import short_path
 
@@ -232,6 +232,12 @@ fewest objects to add to the kitchen, and the tree they allow.
     def _suggest(self, event: Button.Pressed) -> None:
         event.stop()
         self.post_message(SuggestItemsRequested())
+
+    @on(OptionList.OptionSelected, "#steps")
+    def _step_chosen(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        if self.result is not None and event.option_index < len(self.result.units):
+            self.post_message(OpenStep(self.result.units[event.option_index]))
 
     @on(Input.Submitted, "#goal")
     def _submitted(self, event: Input.Submitted) -> None:

@@ -185,6 +185,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self._chosen_video: dict[Path | None, Path] = {}
         self.memory = memory  # the videos chosen per file, kept across restarts
         self.choice: VideoChoice | None = None  # the open file's video, or why it has none
+        self._start: float | None = None  # where to seek once the next video is loaded
         self._chosen_log: dict[Path | None, Path] = {}
         self._log_info = ""
         self._tasks: set[asyncio.Task[Any]] = set()
@@ -234,9 +235,12 @@ reaction offset from `foon.toml`), in the file's own time syntax.
 
     # ------------------------------------------------------------------ which files
 
-    def show_for(self, subgraph: Path | None, sources: Iterable[str] = ()) -> None:
+    def show_for(self, subgraph: Path | None, sources: Iterable[str] = (),
+                 start: float | None = None) -> None:
         """Find and load the video and log for a subgraph file (its ``# Source:`` values):
-        the file's one video, or none (then what plays is unloaded and marks are refused)."""
+        the file's one video, or none (then what plays is unloaded and marks are refused);
+        ``start``: seek there once it is loaded (a search step's unit)."""
+        self._start = start
         self.subgraph = subgraph.resolve() if subgraph is not None else None
         chosen = self._chosen_video.get(self.subgraph)
         if chosen is None and self.memory is not None and self.subgraph is not None:
@@ -249,6 +253,10 @@ reaction offset from `foon.toml`), in the file's own time syntax.
             settings=self.settings,
             chosen=chosen,
         ))
+
+    def seek_unit(self, seconds: float) -> None:
+        """Seek the loaded video to a unit's start (Enter on a search step)."""
+        self._spawn(self.controller.seek_to(seconds), "seeking to the unit")
 
     def _rel(self, path: Path) -> str:
         try:
@@ -271,7 +279,10 @@ reaction offset from `foon.toml`), in the file's own time syntax.
                 self.timelog_view.load(log)
                 self._log_info = ""
                 self._render_log_title()
+        start, self._start = self._start, None
         if video == self.video:
+            if video is not None and start is not None and self.is_mounted:
+                self.seek_unit(start)
             return
         self.video = video
         if not self.is_mounted:
@@ -286,7 +297,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
             self._spawn(self.controller.use(choice), "unloading the video")
             self.notify(choice.reason, timeout=6, markup=False)
         elif self.state.status != "not-installed":
-            self._spawn(self.controller.use(choice), f"opening {video.name}")
+            self._spawn(self.controller.use(choice, start), f"opening {video.name}")
 
     def choose_video(self, path: Path | None) -> None:
         if path is None:
