@@ -6,17 +6,10 @@ import json
 import time
 from pathlib import Path
 
-from tests.helpers.app import build, demo_copy
+from tests.helpers.app import build, demo_copy, until
 
 TIMEOUT = 30.0
 
-
-async def until(pilot, predicate, what: str) -> None:
-    deadline = time.monotonic() + TIMEOUT
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        await pilot.pause(0.05)
 
 
 async def test_a_new_kitchen_and_a_new_subgraph_are_picked_up(tmp_path: Path) -> None:
@@ -25,7 +18,7 @@ async def test_a_new_kitchen_and_a_new_subgraph_are_picked_up(tmp_path: Path) ->
     async with app.run_test(size=(120, 40)) as pilot:
         screen = app.main_screen
         await until(pilot, lambda: app.session.loaded and screen._watch_stop is not None,
-                    "the workspace to load")
+                    "the workspace to load", timeout=TIMEOUT)
         kitchen = root / "kitchens" / "late.json"
         kitchen.parent.mkdir(exist_ok=True)
         shown = "kitchens/late.json"
@@ -38,12 +31,12 @@ async def test_a_new_kitchen_and_a_new_subgraph_are_picked_up(tmp_path: Path) ->
             n += 1
             await pilot.pause(0.5)
         await until(pilot, lambda: any("Picked up" in str(n.message) and shown in str(n.message)
-                                       for n in app._notifications), "the notice")
+                                       for n in app._notifications), "the notice", timeout=TIMEOUT)
         screen.search_pane.kitchen = shown  # offered by the search pane now
         new = root / "subgraphs" / "zz-toast.txt"
         new.write_text("//\nO1\tbread\t1\nS1\twhole\nM1\ttoast\t0:01\t0:02\n"
                        "O1\tbread\t1\nS2\ttoasted\n//\n")
         await until(pilot, lambda: "subgraphs/zz-toast.txt" in app.session.results,
-                    "the new subgraph")
+                    "the new subgraph", timeout=TIMEOUT)
         assert app.session.in_universal("subgraphs/zz-toast.txt")
         assert "toasted" in app.session.vocabulary("states")

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import build, demo_copy, settle
+from tests.helpers.app import build, demo_copy, settle, until
 from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.tui.widgets.video.pane import VideoPane
@@ -14,13 +13,6 @@ from foon_tui.tui.widgets.video.pane import VideoPane
 TIMEOUT = 30.0
 EGGS = "subgraphs/scrambled_eggs.txt"
 
-
-async def until(pilot, predicate, what: str) -> None:
-    deadline = time.monotonic() + TIMEOUT
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        await pilot.pause(0.05)
 
 
 @pytest.mark.mpv
@@ -46,11 +38,11 @@ async def test_enter_on_a_step_opens_its_unit_and_seeks_the_video(tmp_path: Path
         steps.focus()
         await pilot.press("end", "enter")
         await until(pilot, lambda: screen.doc is not None and screen.doc.display == EGGS,
-                    "the step's file")
+                    "the step's file", timeout=TIMEOUT)
         unit = screen.doc.units[screen.editor.index]
         assert unit.motion.label == "scoop" and screen.selected == screen.editor.index
         pane = app.query_one(VideoPane)
         await until(pilot, lambda: pane.state.loaded is not None
                     and pane.state.time_pos is not None
                     and abs(pane.state.time_pos - unit.motion.spans[0].start.seconds) < 0.5,
-                    "mpv at the unit's start")
+                    "mpv at the unit's start", timeout=TIMEOUT)
