@@ -162,6 +162,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
 
     def on_mount(self) -> None:
         self._apply_layout(self.app.size.width, initial=True)
+        for pane_id in ("units-pane", "side"):  # the widths set last time (F8)
+            width = self.state_store.pane_width(pane_id)
+            if width is not None:
+                self.query_one(f"#{pane_id}").styles.width = width
         self.query_one("#video-pane").display = self.video_enabled
         self._fit_video(self.app.size.height)
         self.units_pane.show(None, [], [], loading=True)
@@ -983,8 +987,13 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
                 target = pane
         if target is None:
             target = self.query_one("#side" if self.side_visible else "#units-pane")
-        width = target.outer_size.width + delta
-        target.styles.width = max(20, min(width, self.app.size.width - 30))
+        width = max(20, min(target.outer_size.width + delta, self.app.size.width - 30))
+        target.styles.width = width
+        self._remember_width(target.id or "", width)  # kept in .foon/state.json
+
+    @work(thread=True, group="state")
+    def _remember_width(self, pane: str, width: int) -> None:
+        self.state_store.set_pane_width(pane, width)
 
     def mount_video_pane(self, widget: Widget) -> None:
         """Put another widget into the video pane's place under the editor and show it."""
