@@ -453,6 +453,8 @@ class VideoController:
 
     async def mark_playhead(self) -> float:
         """The playhead for a mark; MarkRefused while the open file has no video loaded."""
+        if self._state.status == "not-installed":
+            await self._ready()  # says how to install mpv (VideoError)
         video = self._state.video
         if video is None:
             choice = self._choice

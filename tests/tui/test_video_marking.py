@@ -133,8 +133,9 @@ async def test_mark_a_unit_against_mpv_and_save(workspace: Path) -> None:
         await until(pilot, lambda: not app.main_screen.doc.dirty, "the save")
     assert motion_times(workspace / TEA, 0) == ("0:02", "0:06")
     marks = (workspace / "videos" / "green_tea.marks.tsv").read_text().splitlines()
-    assert marks == ["0:02.40\tgreen_tea.txt unit 1 (fill) start 0:02",
-                     "0:06.40\tgreen_tea.txt unit 1 (fill) end 0:06"]
+    # Each mark names the file and the unit it went to.
+    assert marks == ["0:02.40\tgreen_tea.txt unit 1 (fill) start 0:02\tsubgraphs/green_tea.txt\t1",
+                     "0:06.40\tgreen_tea.txt unit 1 (fill) end 0:06\tsubgraphs/green_tea.txt\t1"]
 
 
 async def test_hundredths_files_get_hundredths(workspace: Path) -> None:

@@ -185,7 +185,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self._chosen_video: dict[Path | None, Path] = {}
         self.memory = memory  # the videos chosen per file, kept across restarts
         self.choice: VideoChoice | None = None  # the open file's video, or why it has none
-        self._start: float | None = None  # where to seek once the next video is loaded
+        self._seek_to: float | None = None  # where to seek once the next video is loaded
         self._chosen_log: dict[Path | None, Path] = {}
         self._log_info = ""
         self._tasks: set[asyncio.Task[Any]] = set()
@@ -240,7 +240,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         """Find and load the video and log for a subgraph file (its ``# Source:`` values):
         the file's one video, or none (then what plays is unloaded and marks are refused);
         ``start``: seek there once it is loaded (a search step's unit)."""
-        self._start = start
+        self._seek_to = start
         self.subgraph = subgraph.resolve() if subgraph is not None else None
         chosen = self._chosen_video.get(self.subgraph)
         if chosen is None and self.memory is not None and self.subgraph is not None:
@@ -279,7 +279,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
                 self.timelog_view.load(log)
                 self._log_info = ""
                 self._render_log_title()
-        start, self._start = self._start, None
+        start, self._seek_to = self._seek_to, None
         if video == self.video:
             if video is not None and start is not None and self.is_mounted:
                 self.seek_unit(start)
