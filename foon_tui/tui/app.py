@@ -60,6 +60,16 @@ class FileCommands(Provider):
         self.app.main_screen.open_path(path)
 
 
+def type_into(field: Input, text: str) -> None:
+    """What Textual's Input does with a printable key."""
+    field._restart_blink()
+    selection = field.selection
+    if selection.is_empty:
+        field.insert_text_at_cursor(text)
+    else:
+        field.replace(text, *selection)
+
+
 class FoonApp(App):
     CSS_PATH = "app.tcss"
     TITLE = "foon"
@@ -81,6 +91,8 @@ class FoonApp(App):
         self.keymap_in_use: dict[str, str] = {}
         self._screen_options = {"video": video, "video_headless": video_headless,
                                 "watch_interval": watch_interval}
+        self._held_keys: list[events.Key] | None = None  # keys waiting for a file to open
+        self._holding = False
 
     def get_default_screen(self) -> AnnotateScreen:
         return AnnotateScreen(self.workspace, self.session, self.journal,
@@ -102,6 +114,55 @@ class FoonApp(App):
         for w in warnings:
             self.notify(w, severity="warning", timeout=10, markup=False)
         ask_trust(self)  # the workspace's mpv options that need the user's word
+
+    # --- keys land where they were typed ---------------------------------------------
+    # Textual hands a key to the focused widget's queue, and a key the widget does not
+    # take (Tab, Backspace, Enter) comes back to the app's bindings only after bubbling
+    # through every container's queue: on a loaded machine the letters typed after it
+    # reach the old field first. Keys for a text field are applied here instead, one
+    # at a time in the app's own loop, so focus moves before the next key is read.
+    async def on_event(self, event: events.Event) -> None:
+        if isinstance(event, events.Key) and not event.is_forwarded:
+            if self._held_keys is not None:
+                self._held_keys.append(event)  # a file is opening: they are for it
+                return
+            if await self._key_in_field(event):
+                return
+        await super().on_event(event)
+
+    async def _key_in_field(self, event: events.Key) -> bool:
+        field = self.focused
+        if not isinstance(field, Input) or self.screen.maximized is not None:
+            return False
+        self.app_focus = True
+        self.screen._clear_tooltip()
+        if await self._check_bindings(event.key, priority=True):
+            return True
+        if event.is_printable:
+            type_into(field, event.character or "")
+            return True
+        return await self._check_bindings(event.key)  # the field's, then up to the app
+
+    def hold_keys(self) -> None:
+        """Keep the keys typed from now on until :meth:`release_keys` (a file opening)."""
+        self._holding = True
+        if self._held_keys is None:
+            self._held_keys = []
+
+    def release_keys(self) -> None:
+        """Apply the held keys, in order, once the app's queue gets to them."""
+        self._holding = False
+        if self._held_keys is not None:
+            self.call_next(self._replay_keys)  # after the keys already queued: held too
+
+    async def _replay_keys(self) -> None:
+        held = self._held_keys
+        while held and not self._holding:  # a replayed key may open another file
+            event = held.pop(0)
+            if not await self._key_in_field(event):
+                await super().on_event(event)
+        if not self._holding:
+            self._held_keys = None
 
     @on(events.DescendantFocus)
     def _freeze_blink(self, event: events.DescendantFocus) -> None:

@@ -110,8 +110,9 @@ COMPLETION: list[KeySpec] = [
             show=False, palette=False),
     KeySpec("complete-previous", "up", "complete_move(-1)", "Previous", "Previous suggestion",
             show=False, palette=False),
-    KeySpec("complete-accept", "tab", "complete_accept", "Accept",
-            "Take the highlighted suggestion", show=False, palette=False),
+    KeySpec("complete-accept", "enter", "submit", "Accept",
+            "Take the highlighted suggestion (→ at the end of the text too); "
+            "with no list open, go to the next field", show=False, palette=False),
     KeySpec("complete-close", "escape", "complete_close", "Close",
             "Close the suggestions", show=False, palette=False),
 ]

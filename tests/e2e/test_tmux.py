@@ -134,7 +134,7 @@ def test_add_a_unit_and_save_in_a_real_terminal(session):
     t.wait_for("New unit")
     t.type("spri")
     t.wait_for("sprinkle")  # the suggestion list
-    t.keys("Tab", "Tab")
+    t.keys("Enter", "Tab")  # take it, then the start field
     t.type("2:28")
     t.keys("Tab")
     t.type("2:3x")

@@ -57,7 +57,7 @@ async def chain_garnish(pilot) -> None:
     await pilot.press(*"spri")
     await pilot.pause()
     assert app.query_one("#suggestions").current() == "sprinkle"
-    await pilot.press("tab")  # take the suggestion
+    await pilot.press("enter")  # take the suggestion (tab would move on)
     await pilot.pause()
     assert app.main_screen.editor.draft.motion == "sprinkle"
     await type_in(pilot, ("motion", "start"), "2:28")
@@ -73,14 +73,14 @@ async def chain_garnish(pilot) -> None:
     await pilot.press(*"eg")
     await pilot.pause()
     assert app.query_one("#suggestions").current() == "egg"
-    await pilot.press("tab")
+    await pilot.press("enter")
     await type_in(pilot, ("out", 0, 0, "state"), "scrambled")
     await pilot.press("alt+s")  # a state row under it
     await settle(pilot)
     assert app.focused.path == ("out", 0, 1, "state")
     await type_in(pilot, ("out", 0, 1, "state"), "in")
     await type_in(pilot, ("out", 0, 1, "relation"), "")
-    await pilot.press(*"[pla", "tab")  # completes the object inside the brackets
+    await pilot.press(*"[pla", "enter")  # completes the object inside the brackets
     await pilot.pause()
     assert app.main_screen.editor.draft.outputs[0].states[1].relation == "[plate]"
     await pilot.press("alt+s")

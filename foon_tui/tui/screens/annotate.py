@@ -337,8 +337,14 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         return highlighted if highlighted is not None else self.selected
 
     @on(Opened)
-    def _opened(self, event: Opened) -> None:
-        self.show_document(event.doc)
+    async def _opened(self, event: Opened) -> None:
+        try:
+            self.show_document(event.doc)
+            await self.editor.settled()
+        finally:
+            release = getattr(self.app, "release_keys", None)
+            if release is not None:
+                release()  # the keys typed since the file was chosen: for this file
 
     def show_document(self, doc: Document) -> None:
         if self.doc is not None and self.doc is not doc:

@@ -45,13 +45,16 @@ class Picker(ModalScreen[str | None]):
         Binding("ctrl+t", "new", "New file", id="picker-new", priority=True),
         Binding("down", "move(1)", show=False, priority=True),
         Binding("up", "move(-1)", show=False, priority=True),
+        # Enter chooses in the key's own turn, not when the field's Submitted comes
+        # round: the keys typed after it are for the file it opens (see hold_keys).
+        Binding("enter", "choose", show=False, priority=True),
     ]
 
     def __init__(self, title: str, entries: list[tuple[str, str, str]], *,
                  filter: Callable[[str, list[str]], list[str]] = substring_filter,
                  new: str | None = None, root: Path | None = None,
-                 placeholder: str = "type to filter", hint: str = "Enter chooses · Esc cancels"
-                 ) -> None:
+                 placeholder: str = "type to filter", hint: str = "Enter chooses · Esc cancels",
+                 hold_keys: bool = False) -> None:
         super().__init__()
         self.title_text = title
         self.entries = entries
@@ -60,6 +63,8 @@ class Picker(ModalScreen[str | None]):
         self.root = root  # typed paths are taken, relative to it
         self.placeholder = placeholder
         self.hint = hint
+        self.hold_keys = hold_keys  # the keys after a choice wait until its file is open
+        self._filled_for: str | None = None
 
     def compose(self) -> ComposeResult:
         with Vertical(id="picker-box", classes="dialog"):
@@ -74,6 +79,7 @@ class Picker(ModalScreen[str | None]):
         self.query_one("#picker-filter", Input).focus()
 
     def _fill(self, query: str) -> None:
+        self._filled_for = query
         by_name = {shown: (value, note) for shown, value, note in self.entries}
         options = []
         for shown in self.filter(query, list(by_name)):
@@ -89,7 +95,16 @@ class Picker(ModalScreen[str | None]):
     @on(Input.Changed, "#picker-filter")
     def _filter(self, event: Input.Changed) -> None:
         self._error("")
-        self._fill(event.value)
+        if event.value != self._filled_for:
+            self._fill(event.value)
+
+    def _list(self) -> OptionList:
+        """The list, filtered by the text typed so far (its Changed may still be queued)."""
+        typed = self.query_one("#picker-filter", Input).value
+        if typed != self._filled_for:
+            self._error("")
+            self._fill(typed)
+        return self.query_one("#picker-list", OptionList)
 
     def _typed_path(self, typed: str) -> Path | None:
         if self.root is None or not typed:
@@ -98,18 +113,22 @@ class Picker(ModalScreen[str | None]):
         path = path if path.is_absolute() else self.root / path
         return path.resolve() if path.is_file() else None
 
-    @on(Input.Submitted, "#picker-filter")
-    def _submit(self, event: Input.Submitted) -> None:
-        typed = event.value.strip()
+    def action_choose(self) -> None:
+        ol = self._list()
+        typed = self.query_one("#picker-filter", Input).value.strip()
         path = self._typed_path(typed)
         if path is not None:
-            self.dismiss(str(path))
-            return
-        ol = self.query_one("#picker-list", OptionList)
-        if ol.highlighted is not None and ol.option_count:
-            self.dismiss(ol.get_option_at_index(ol.highlighted).id)
+            self._choose(str(path))
+        elif ol.highlighted is not None and ol.option_count:
+            self._choose(ol.get_option_at_index(ol.highlighted).id)
         elif typed:
             self._error(f"{typed}: no such file")
+
+    def _choose(self, value: str | None) -> None:
+        hold = getattr(self.app, "hold_keys", None)
+        if self.hold_keys and hold is not None and value not in (None, NEW):
+            hold()
+        self.dismiss(value)
 
     def _error(self, text: str) -> None:
         box = self.query_one("#picker-error", Static)
@@ -118,13 +137,13 @@ class Picker(ModalScreen[str | None]):
 
     @on(OptionList.OptionSelected, "#picker-list")
     def _chosen(self, event: OptionList.OptionSelected) -> None:
-        self.dismiss(event.option.id)
+        self._choose(event.option.id)
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         return self.new is not None if action == "new" else True
 
     def action_move(self, delta: int) -> None:
-        ol = self.query_one("#picker-list", OptionList)
+        ol = self._list()
         if ol.option_count:
             ol.highlighted = ((ol.highlighted or 0) + delta) % ol.option_count
 
@@ -140,7 +159,7 @@ def file_picker(files: list[tuple[str, Path, str]]) -> Picker:
     entries = [(shown, str(path), f"  {note}" if note else "") for shown, path, note in files]
     return Picker("Open a subgraph file", entries, filter=fuzzy_filter,
                   new="+ new subgraph file…",
-                  hint="Enter opens · ctrl+t new file · Esc cancels")
+                  hint="Enter opens · ctrl+t new file · Esc cancels", hold_keys=True)
 
 
 def media_picker(title: str, files: list[Path], *, root: Path,

@@ -30,7 +30,7 @@ def key_table(keymap: dict[str, str]) -> Table:
             table.add_row(Text(effective_keys(s, keymap)), s.id, s.help)
     table.add_row(Text("Always", style="bold underline"), "", "")
     table.add_row("ctrl+p", "command-palette", "Every action by name, with its key")
-    table.add_row("tab / shift+tab", "", "Next / previous field")
+    table.add_row("tab / shift+tab", "", "Next / previous field, always (Enter or → takes a suggestion)")
     return table
 
 

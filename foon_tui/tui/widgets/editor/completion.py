@@ -4,8 +4,10 @@ A :class:`CompletingInput` asks its
 :class:`~foon_tui.annotate.completions.CompletionSource` for candidates, ranks them
 with :func:`~foon_tui.annotate.completions.rank`, and shows the ranked list in the
 one :class:`SuggestionList` of its screen, drawn over the form under the field;
-Down/Up move, Tab or Enter takes a suggestion, Escape closes the list. The list
-never takes the focus, so typing goes on in the field.
+Down/Up move, Enter (or → at the end of the text) takes a suggestion, Escape
+closes the list. Tab never takes one: it always moves to the next field, so the
+same keys give the same text however late the list opens. The list never takes
+the focus, so typing goes on in the field.
 """
 
 from __future__ import annotations
@@ -186,8 +188,8 @@ class CompletingInput(Input):
         return box if box is not None and box.owner is self and box.visible else None
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action in ("complete_accept", "complete_close"):
-            return self._open_list() is not None  # else Tab moves on, Escape goes up
+        if action == "complete_close":
+            return self._open_list() is not None  # else Escape goes up
         return super().check_action(action, parameters)
 
     def action_complete_move(self, delta: int) -> None:
@@ -198,20 +200,23 @@ class CompletingInput(Input):
         if box.option_count:
             box.highlighted = ((box.highlighted or 0) + delta) % box.option_count
 
-    def action_complete_accept(self) -> None:
+    def _accept_open(self) -> bool:
         box = self._open_list()
         if box is not None and (choice := box.current()) is not None:
             self.accept(choice)
+            return True
+        return False
+
+    def action_cursor_right(self, select: bool = False) -> None:
+        if select or self.cursor_position < len(self.value) or not self._accept_open():
+            super().action_cursor_right(select)
 
     def action_complete_close(self) -> None:
         self.close_suggestions()
 
     async def action_submit(self) -> None:
-        box = self._open_list()
-        if box is not None and (choice := box.current()) is not None:
-            self.accept(choice)
-            return
-        await super().action_submit()
+        if not self._accept_open():
+            await super().action_submit()
 
     # --- events -------------------------------------------------------------
     def _on_blur(self, event: events.Blur) -> None:

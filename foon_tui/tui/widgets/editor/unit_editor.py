@@ -22,7 +22,7 @@ from textual.await_complete import AwaitComplete
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.content import Content
 from textual.widget import Widget
-from textual.widgets import Checkbox, Input, Static
+from textual.widgets import Checkbox, Static
 
 from ....annotate.completions import Candidates, CompletionSource
 from ....annotate.editing import (
@@ -59,6 +59,13 @@ class FieldInput(CompletingInput):
             if isinstance(node, UnitEditor):
                 node.field_changed(self.path, value)
                 break
+
+
+    async def action_submit(self) -> None:
+        # Enter with no list open: the next field now, in this key's turn (a Submitted
+        # message would move the focus after the keys typed next).
+        if not self._accept_open():
+            self.screen.focus_next()
 
 
 class MovedBox(Checkbox):
@@ -172,7 +179,7 @@ class UnitEditor(VerticalScroll):
     HELP = """\
 **Unit editor.** Type the input objects, the motion and the output objects.
 Labels, states and motions complete from the universal FOON (Down opens the list,
-Tab or Enter takes a suggestion). Relations are `[object]` or `{a,b}`.
+Enter or → takes a suggestion). Tab and shift+Tab always move between fields. Relations are `[object]` or `{a,b}`.
 Diagnostics below the form are those `foon validate` gives this unit in the file.
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
@@ -193,6 +200,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         self._building = False
         self._build_lock: asyncio.Lock | None = None
         self._blocks_version = 0
+        self._last_build: asyncio.Future | None = None
 
     # --- layout ----------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -234,6 +242,8 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
     # Each of these rebuilds the rows and returns an optionally-awaitable: key actions
     # await it, so keys typed right after land in the new rows.
     def bind(self, session, doc) -> AwaitComplete:
+        if doc is not self.doc:
+            self.index = None  # another file: its first unit, not the old file's index
         self.session, self.doc = session, doc
         if doc is None:
             self.index = self.insert_at = None
@@ -310,7 +320,13 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         if focus is not None:
             self._focus_path = focus
         self._building = True
-        return AwaitComplete(self._build(self._blocks_version))
+        self._last_build = asyncio.ensure_future(self._build(self._blocks_version))
+        return AwaitComplete(self._last_build)
+
+    async def settled(self) -> None:
+        """Wait until the rows of the latest rebuild are mounted."""
+        while self._last_build is not None and not self._last_build.done():
+            await asyncio.shield(self._last_build)
 
     async def _build(self, version: int) -> None:
         if self._build_lock is None:
@@ -413,10 +429,6 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         if isinstance(event.checkbox, MovedBox):
             self.field_changed(event.checkbox.path, event.value)
 
-    @on(Input.Submitted)
-    def _next_field(self, event: Input.Submitted) -> None:
-        event.stop()
-        self.screen.focus_next()
 
     # --- checking ------------------------------------------------------------
     def _check_now(self) -> DraftCheck | None:
