@@ -19,6 +19,7 @@ from textual import events, on
 from textual.app import App, SystemCommand
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 from textual.screen import Screen
+from textual.widget import AwaitMount
 from textual.widgets import Input
 
 from ..annotate.journal import Journal
@@ -92,7 +93,7 @@ class FoonApp(App):
         self._screen_options = {"video": video, "video_headless": video_headless,
                                 "watch_interval": watch_interval}
         self._held_keys: list[events.Key] | None = None  # keys waiting for a file to open
-        self._holding = False
+        self._holds = 0
 
     def get_default_screen(self) -> AnnotateScreen:
         return AnnotateScreen(self.workspace, self.session, self.journal,
@@ -119,8 +120,9 @@ class FoonApp(App):
     # Textual hands a key to the focused widget's queue, and a key the widget does not
     # take (Tab, Backspace, Enter) comes back to the app's bindings only after bubbling
     # through every container's queue: on a loaded machine the letters typed after it
-    # reach the old field first. Keys for a text field are applied here instead, one
-    # at a time in the app's own loop, so focus moves before the next key is read.
+    # reach the old field first. Those keys, and the letters for a text field, are
+    # applied here instead, one at a time in the app's own loop, so focus and
+    # selection move before the next key is read.
     async def on_event(self, event: events.Event) -> None:
         if isinstance(event, events.Key) and not event.is_forwarded:
             if self._held_keys is not None:
@@ -131,38 +133,55 @@ class FoonApp(App):
         await super().on_event(event)
 
     async def _key_in_field(self, event: events.Key) -> bool:
-        field = self.focused
-        if not isinstance(field, Input) or self.screen.maximized is not None:
+        focused = self.focused
+        if focused is None or self.screen.maximized is not None:
             return False
         self.app_focus = True
         self.screen._clear_tooltip()
         if await self._check_bindings(event.key, priority=True):
             return True
-        if event.is_printable:
-            type_into(field, event.character or "")
+        if event.is_printable and isinstance(focused, Input):
+            type_into(focused, event.character or "")
             return True
-        return await self._check_bindings(event.key)  # the field's, then up to the app
+        return await self._check_bindings(event.key)  # the widget's, then up to the app
 
     def hold_keys(self) -> None:
-        """Keep the keys typed from now on until :meth:`release_keys` (a file opening)."""
-        self._holding = True
+        """Keep the keys typed from now on until :meth:`release_keys` (a file opening,
+        a dialog mounting); holds nest."""
+        self._holds += 1
         if self._held_keys is None:
             self._held_keys = []
 
     def release_keys(self) -> None:
-        """Apply the held keys, in order, once the app's queue gets to them."""
-        self._holding = False
-        if self._held_keys is not None:
-            self.call_next(self._replay_keys)  # after the keys already queued: held too
+        """End a hold; after the last, the held keys are applied in order once the
+        app's queue gets to them (the keys already queued are held too)."""
+        self._holds = max(0, self._holds - 1)
+        if self._held_keys is not None and not self._holds:
+            self.call_next(self._replay_keys)
 
     async def _replay_keys(self) -> None:
         held = self._held_keys
-        while held and not self._holding:  # a replayed key may open another file
+        while held and not self._holds:  # a replayed key may hold again (ctrl+o)
             event = held.pop(0)
             if not await self._key_in_field(event):
                 await super().on_event(event)
-        if not self._holding:
+        if held is self._held_keys and not held and not self._holds:
             self._held_keys = None
+
+    def push_screen(self, screen, callback=None, wait_for_dismiss: bool = False, *,
+                    mode: str | None = None):
+        # A dialog mounts in its own turn: the keys typed meanwhile are for it.
+        result = super().push_screen(screen, callback, wait_for_dismiss, mode=mode)
+        if isinstance(result, AwaitMount):
+            self.hold_keys()
+            self.call_next(self._release_after, result)
+        return result
+
+    async def _release_after(self, mounting: AwaitMount) -> None:
+        try:
+            await mounting
+        finally:
+            self.release_keys()
 
     @on(events.DescendantFocus)
     def _freeze_blink(self, event: events.DescendantFocus) -> None:

@@ -35,7 +35,7 @@ class Choice(ModalScreen[str]):
                     yield Button(label, variant=variant, id=f"choice-{answer}")
 
     def on_mount(self) -> None:
-        self.query(Button).first().focus()
+        self.set_focus(self.query(Button).first())
 
     @on(Button.Pressed)
     def _pressed(self, event: Button.Pressed) -> None:

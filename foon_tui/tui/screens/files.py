@@ -76,7 +76,7 @@ class Picker(ModalScreen[str | None]):
 
     def on_mount(self) -> None:
         self._fill("")
-        self.query_one("#picker-filter", Input).focus()
+        self.set_focus(self.query_one("#picker-filter", Input))
 
     def _fill(self, query: str) -> None:
         self._filled_for = query
@@ -202,7 +202,7 @@ class NewFileScreen(ModalScreen[dict | None]):
                 yield Button("Cancel", id="new-cancel-button")
 
     def on_mount(self) -> None:
-        self.query_one("#new-name", Input).focus()
+        self.set_focus(self.query_one("#new-name", Input))
 
     @on(Input.Submitted)
     def _next(self, event: Input.Submitted) -> None:

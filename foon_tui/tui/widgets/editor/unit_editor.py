@@ -16,7 +16,6 @@ import asyncio
 from typing import Literal
 
 from rich.text import Text
-from textual import on
 from textual.app import ComposeResult
 from textual.await_complete import AwaitComplete
 from textual.containers import Horizontal, Vertical, VerticalScroll
@@ -75,6 +74,14 @@ class MovedBox(Checkbox):
         super().__init__("moved", value, compact=True, disabled=disabled,
                          tooltip="motion flag: 1 when the object moves in this unit")
         self.path = path
+
+    def watch_value(self) -> None:
+        super().watch_value()
+        # Straight to the editor, as a field does: a save right after sees the flag.
+        for node in self.ancestors:
+            if isinstance(node, UnitEditor):
+                node.field_changed(self.path, self.value)
+                break
 
     @property
     def BUTTON_INNER(self) -> str:  # Textual's name for the button's face
@@ -424,11 +431,6 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             self.revalidate()
             self.post_message(DraftChanged())
 
-    @on(Checkbox.Changed)
-    def _moved_changed(self, event: Checkbox.Changed) -> None:
-        if isinstance(event.checkbox, MovedBox):
-            self.field_changed(event.checkbox.path, event.value)
-
 
     # --- checking ------------------------------------------------------------
     def _check_now(self) -> DraftCheck | None:
@@ -564,7 +566,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         o = self._objs(side)[j]
         box = self._field((side, j, None, "moved"))
         if isinstance(box, MovedBox):
-            box.value = not o.moved  # posts Changed, which updates the draft
+            box.value = not o.moved  # its watcher updates the draft
 
     def chain_from(self, prev_i: int) -> AwaitComplete:
         """A new unit after unit ``prev_i`` whose inputs are its outputs."""
