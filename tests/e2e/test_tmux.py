@@ -235,8 +235,8 @@ def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
     text = wait_file(t.root / "subgraphs/green_tea.txt", "M11\tfill\t0:03\t0:06\n")
     assert "M12\tboil\t0:10\t1:30\n" in text  # the other units are untouched
     marks = (t.root / "videos" / "green_tea.marks.tsv").read_text()
-    assert marks == ("0:03.00\tgreen_tea.txt unit 1 (fill) start 0:03\n"
-                     "0:06.00\tgreen_tea.txt unit 1 (fill) end 0:06\n")
+    assert marks == ("0:03.00\tgreen_tea.txt unit 1 (fill) start 0:03\tsubgraphs/green_tea.txt\t1\n"
+                     "0:06.00\tgreen_tea.txt unit 1 (fill) end 0:06\tsubgraphs/green_tea.txt\t1\n")
     t.keys("C-q")
     end = time.monotonic() + 10
     while t.alive() and time.monotonic() < end:
