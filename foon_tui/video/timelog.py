@@ -14,18 +14,18 @@ import bisect
 import contextlib
 import os
 import re
+import stat
 from collections.abc import AsyncIterator, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import BinaryIO
 
 import srt
-
-from ..limits import MAX_ID_DIGITS, is_ascii_digits
 import webvtt
 from webvtt.errors import MalformedCaptionError, MalformedFileError
 
-from ..errors import os_reason
+from ..errors import FoonError, os_reason
+from ..limits import MAX_ID_DIGITS, is_ascii_digits, kind_of, read_input
 from ..times import format_clock, parse_clock
 
 _VTT_TIMING = re.compile(r"\s*((?:\d+:)?\d{1,2}:\d{1,2}\.\d{1,3})\s*-->")
@@ -267,7 +267,9 @@ def _line_of_error(text: str, message: str) -> int | None:
 
 def _read_text(path: str | os.PathLike[str]) -> str:
     try:
-        data = Path(path).read_bytes()
+        data = read_input(path)  # a FIFO or device named by a workspace must not hang us
+    except FoonError as exc:
+        raise TimelogError(path, None, exc.message) from None
     except OSError as exc:
         raise TimelogError(path, None, f"cannot read: {os_reason(exc)}") from None
     # Stray bytes from other encodings must not stop a whole log from loading.
@@ -283,6 +285,17 @@ class TailUpdate:
     # True when the file was truncated or replaced: drop cues read before.
     reset: bool = False
     errors: list[TimelogError] = field(default_factory=list)
+
+
+def _open_regular(path: Path):
+    """Open a log for reading without blocking on a FIFO; only regular files are read."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        raise TimelogError(path, None, f"{kind_of(mode)}, not a regular file; "
+                           "give the path of a log file")
+    return os.fdopen(fd, "rb")
 
 
 class LogTail:
@@ -306,7 +319,7 @@ class LogTail:
 
     def poll(self) -> TailUpdate:
         try:
-            with open(self.path, "rb") as handle:
+            with _open_regular(self.path) as handle:
                 reset, data = self._read_appended(handle)
         except FileNotFoundError:
             return TailUpdate([])  # not created yet, or mid-rotation

@@ -299,3 +299,15 @@ def test_marks_record_the_file_and_unit_and_old_logs_still_read(tmp_path: Path) 
     assert load_plain(marks)[0].text == "stir\tslowly"
     with pytest.raises(TimelogError, match="unit must be 1 or more"):
         append_mark(marks, 1.0, "x", file="a.txt", unit=0)
+
+
+@pytest.mark.parametrize("name", ["log.tsv", "log.srt", "log.vtt"])
+def test_a_fifo_named_as_a_timelog_is_refused_without_blocking(tmp_path, name):
+    # A workspace's [video] timelog may name a FIFO: opening it for reading would block
+    # the log reader forever (issue 14, untrusted workspace files).
+    fifo = tmp_path / name
+    os.mkfifo(fifo)
+    with pytest.raises(TimelogError, match="FIFO"):
+        load_timelog(fifo)
+    with pytest.raises(TimelogError, match="FIFO"):
+        LogTail(fifo).poll()
