@@ -15,11 +15,11 @@ from . import algorithms, optimal  # optimal imports its solver only when it sol
 from .executable import is_executable
 from .explain import blocked_by
 from .identity import Identity, item_identity, view_of
+from .names import OBJECTIVES
 from .order import execution_order
 from .prepared import Kitchen, PreparedFoon
 from .result import Obj, SearchResult, Source, Step
 
-OBJECTIVES = optimal.OBJECTIVES
 INPUTS_COUNTS = ("ingredients", "nodes")
 
 Goal = KitchenItem | Identity | ObjectNode
