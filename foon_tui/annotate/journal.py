@@ -20,6 +20,13 @@ name is never written through. A save or a discard deletes the file's journal.
 
 Edits to the file are written with ``fsync``; keystrokes in the editor (many, and
 cheap to redo) are flushed to the OS only, which a killed process cannot lose.
+
+No disk work happens on the caller's thread: :meth:`Journal.record`, ``clear``,
+``adopt`` and ``discard`` queue the work for one writer thread, which does it in the
+order asked (a clear never overtakes a record queued before it). :meth:`Journal.flush`
+waits until everything asked so far is on disk; reading (``pending``) and
+:meth:`Journal.close` flush first, so nothing asked for is lost on quit. A write that
+fails sets :attr:`Journal.error` and is passed to ``on_error`` (from the writer thread).
 """
 
 from __future__ import annotations
@@ -29,9 +36,13 @@ import hashlib
 import json
 import math
 import os
+import queue
 import re
 import secrets
+import threading
 import time
+import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -155,15 +166,21 @@ def _rel(path: Path, root: Path) -> str:
 class Journal:
     """This app's journal in ``folder``, for files of the workspace at ``root``."""
 
-    def __init__(self, folder: Path, root: Path) -> None:
+    def __init__(self, folder: Path, root: Path, *,
+                 on_error: Callable[[str], None] | None = None) -> None:
         self.folder = folder
         self.root = root
         self.error: str | None = None  # why the journal cannot be written, if it cannot
         self.problems: list[str] = []  # journals set aside, one line each
+        self.on_error = on_error  # told of each failed write, on the writer thread
         self.instance = f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}"
         self.mine = folder / self.instance
-        self._fds: dict[str, int] = {}
+        self._fds: dict[str, int] = {}  # the writer thread's alone
         self._lock: int | None = None
+        self._queue: queue.SimpleQueue = queue.SimpleQueue()
+        self._writer: threading.Thread | None = None
+        self._starting = threading.Lock()
+        self._closed = False
         try:
             private.private_dir(folder, root)
             private.private_dir(self.mine, root)
@@ -173,15 +190,83 @@ class Journal:
         except OSError as exc:
             self.error = f"cannot keep a journal of unsaved edits: {_reason(exc)}"
 
-    # --- writing: this instance's own files -------------------------------
+    # --- asking the writer ----------------------------------------------------
     def path_for(self, display: str) -> Path:
         return self.mine / _slug(display)
 
     def record(self, display: str, path: Path, base: Fingerprint | None, text: str | None,
                draft: dict[str, Any] | None, *, durable: bool = True) -> None:
+        """Queue a record of ``display``'s unsaved state (``text`` and ``draft`` are
+        taken as they are now: pass values the caller no longer changes)."""
         if self._lock is None:
             return  # self.error says why
-        rec = {"v": VERSION, "time": time.time(), "display": display, "path": str(path),
+        self._submit(self._write, display, path, base, text, draft, durable, time.time())
+
+    def clear(self, display: str) -> None:
+        """Queue the removal of ``display``'s journal (saved, reloaded or discarded)."""
+        self._submit(self._clear, display)
+
+    def adopt(self, entry: JournalEntry) -> None:
+        """Take over a restored entry of a stopped instance: into this journal, out of its."""
+        self._submit(self._adopt, entry)
+
+    def discard(self, entry: JournalEntry) -> None:
+        """Queue the removal of a stopped instance's journal file."""
+        self._submit(self._discard, entry)
+
+    def flush(self) -> None:
+        """Wait until everything asked of the writer so far is done."""
+        writer = self._writer
+        if writer is None or writer is threading.current_thread():
+            return
+        done = threading.Event()
+        self._queue.put((done.set, ()))
+        done.wait()
+
+    def close(self) -> None:
+        """On exit: finish the queued writes, release the lock; this instance's folder
+        goes if nothing is left in it."""
+        with self._starting:  # a job asked meanwhile waits, then runs after the queue
+            self._closed = True  # from now on the caller's thread does the work
+            writer, self._writer = self._writer, None
+            if writer is not None:
+                _stop(self._queue, writer)
+        for fd in self._fds.values():
+            os.close(fd)
+        self._fds.clear()
+        if self._lock is None:
+            return
+        try:
+            if not any(self.mine.glob("*.jsonl")):
+                (self.mine / LOCK).unlink(missing_ok=True)
+                self.mine.rmdir()
+        except OSError:
+            pass
+        os.close(self._lock)
+        self._lock = None
+
+    def _submit(self, op: Callable[..., None], *args: Any) -> None:
+        with self._starting:
+            if self._closed:
+                op(*args)
+                return
+            if self._writer is None:
+                self._writer = threading.Thread(target=_drain, args=(self._queue,),
+                                                name="foon-journal", daemon=True)
+                self._writer.start()
+                # Also at interpreter exit, should the app end without close().
+                weakref.finalize(self, _stop, self._queue, self._writer)
+            self._queue.put((op, args))
+
+    # --- the writer thread's work -----------------------------------------------
+    def _failed(self, message: str) -> None:
+        self.error = message
+        if self.on_error is not None:
+            self.on_error(message)
+
+    def _write(self, display: str, path: Path, base: Fingerprint | None, text: str | None,
+               draft: dict[str, Any] | None, durable: bool, when: float) -> None:
+        rec = {"v": VERSION, "time": when, "display": display, "path": str(path),
                "base": None if base is None else [base.mtime_ns, base.size, base.sha256],
                "text": text, "draft": draft}
         line = (json.dumps(rec, ensure_ascii=False) + "\n").encode("utf-8")
@@ -202,9 +287,9 @@ class Journal:
                 os.fsync(fd)
             self.error = None
         except OSError as exc:
-            self.error = f"{target}: cannot write the journal: {_reason(exc)}"
+            self._failed(f"{target}: cannot write the journal: {_reason(exc)}")
 
-    def clear(self, display: str) -> None:
+    def _clear(self, display: str) -> None:
         fd = self._fds.pop(display, None)
         if fd is not None:
             os.close(fd)
@@ -213,29 +298,24 @@ class Journal:
         except FileNotFoundError:
             pass
         except OSError as exc:
-            self.error = f"{self.path_for(display)}: {os_reason(exc)}"
+            self._failed(f"{self.path_for(display)}: {os_reason(exc)}")
 
-    def adopt(self, entry: JournalEntry) -> None:
-        """Take over a restored entry of a stopped instance: into this journal, out of its."""
-        self.record(entry.display, entry.path, entry.base, entry.text, entry.draft)
-        if self.error is None:
-            self.discard(entry)
-
-    def close(self) -> None:
-        """On exit: release the lock; this instance's folder goes if nothing is left in it."""
-        for fd in self._fds.values():
-            os.close(fd)
-        self._fds.clear()
+    def _adopt(self, entry: JournalEntry) -> None:
         if self._lock is None:
             return
+        self._write(entry.display, entry.path, entry.base, entry.text, entry.draft, True,
+                    time.time())
+        if self.error is None:
+            self._discard(entry)
+
+    def _discard(self, entry: JournalEntry) -> None:
         try:
-            if not any(self.mine.glob("*.jsonl")):
-                (self.mine / LOCK).unlink(missing_ok=True)
-                self.mine.rmdir()
+            entry.journal.unlink()
         except OSError:
             pass
-        os.close(self._lock)
-        self._lock = None
+        folder = entry.journal.parent
+        if folder != self.folder and folder != self.mine and not any(folder.glob("*.jsonl")):
+            _remove_instance(folder)
 
     # --- reading: the journals of instances no longer running ---------------
     def others(self) -> list[int]:
@@ -256,6 +336,7 @@ class Journal:
 
     def pending(self) -> list[JournalEntry]:
         """Unsaved edits of every stopped instance (and older flat journals), oldest first."""
+        self.flush()  # this app's own adoptions and discards first
         if not self.folder.is_dir() or self.folder.is_symlink():
             return []
         files = sorted(self.folder.glob("*.jsonl"))  # written before journals had instances
@@ -318,14 +399,25 @@ class Journal:
         self.problems.append(f"{journal}:{max(line, 1)}: bad journal record: {reason}; {done}")
         return None
 
-    def discard(self, entry: JournalEntry) -> None:
+
+def _drain(jobs: queue.SimpleQueue) -> None:
+    """The writer thread: do each queued job in order, until told to stop (None)."""
+    while (job := jobs.get()) is not None:
+        op, args = job
         try:
-            entry.journal.unlink()
-        except OSError:
-            pass
-        folder = entry.journal.parent
-        if folder != self.folder and folder != self.mine and not any(folder.glob("*.jsonl")):
-            _remove_instance(folder)
+            op(*args)
+        except Exception as exc:  # a bug must not stop the writer, or flush() would hang
+            owner = getattr(op, "__self__", None)
+            if isinstance(owner, Journal):
+                owner._failed(f"{owner.mine}: journal writer: {exc!r}")
+
+
+def _stop(jobs: queue.SimpleQueue, writer: threading.Thread) -> None:
+    """Let the writer finish what is queued, then end it."""
+    if writer.is_alive():
+        jobs.put(None)
+        if writer is not threading.current_thread():  # a finalizer may run on it
+            writer.join()
 
 
 def _running(lock: Path) -> int | None:

@@ -114,6 +114,10 @@ class LoadFailed(Failed):
     """The workspace could not be loaded."""
 
 
+class JournalFailed(Failed):
+    """The journal's writer thread could not write or remove a journal file."""
+
+
 @dataclass(eq=False)
 class DocumentMessage(Message):
     """About ``doc``, a Document of the session."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import stat
+import threading
 from pathlib import Path
 
 import pytest
@@ -17,7 +18,9 @@ from foon_tui.parse import parse_text
 
 
 def crashed(j: Journal) -> None:
-    """What a kill -9 leaves: the files, and the lock released with the process."""
+    """What a kill -9 leaves after the writes asked for: the files, and the lock
+    released with the process."""
+    j.flush()
     j._fds.clear()
     os.close(j._lock)
     j._lock = None
@@ -30,6 +33,7 @@ def test_last_complete_record_wins_and_a_torn_line_is_skipped(tmp_path):
     fp = Fingerprint.of(path)
     j.record("a.txt", path, fp, "//\nO1\tegg\t1\n", None)
     j.record("a.txt", path, fp, "//\nO1\tegg\t0\n", {"motion": "crack"}, durable=False)
+    j.flush()
     with j.path_for("a.txt").open("ab") as f:
         f.write(b'{"v": 1, "time": 3, "display": "a.txt", "text": "half a li')  # kill -9 here
     crashed(j)
@@ -59,10 +63,84 @@ def test_big_journals_are_compacted_to_their_last_record(tmp_path, monkeypatch):
     j = Journal(tmp_path / "journal", tmp_path)
     for n in range(10):
         j.record("a.txt", tmp_path / "a.txt", None, f"//\nedit {n}\n" * 3, None)
+    j.flush()
     lines = j.path_for("a.txt").read_bytes().splitlines()
     assert len(lines) < 10
     assert json.loads(lines[-1])["text"] == "//\nedit 9\n" * 3
     assert j.error is None
+
+
+# --- one writer thread, in order ---------------------------------------------------
+
+def hold_writes(monkeypatch) -> tuple[threading.Event, threading.Event]:
+    """Hold the writer thread inside its first new journal file until ``release`` is
+    set; ``inside`` is set once it is there."""
+    from foon_tui.annotate import journal
+
+    inside, release = threading.Event(), threading.Event()
+    create = journal.private.create
+
+    def held(path, **kwargs):
+        if threading.current_thread().name == "foon-journal":
+            inside.set()
+            assert release.wait(10), "the test never released the writer"
+        return create(path, **kwargs)
+
+    monkeypatch.setattr(journal.private, "create", held)
+    return inside, release
+
+
+def texts(path: Path) -> list[str]:
+    return [json.loads(line)["text"] for line in path.read_bytes().splitlines()]
+
+
+def test_the_writer_keeps_the_order_a_clear_never_overtakes_a_record(tmp_path, monkeypatch):
+    j = Journal(tmp_path / "journal", tmp_path)
+    inside, release = hold_writes(monkeypatch)
+    j.record("a.txt", tmp_path / "a.txt", None, "//\nfirst\n", None)
+    assert inside.wait(10)  # the write is on the writer thread, held there; we go on
+    j.clear("a.txt")  # saved: asked while the record is still being written
+    j.record("b.txt", tmp_path / "b.txt", None, "//\nold\n", None)
+    j.clear("b.txt")
+    j.record("b.txt", tmp_path / "b.txt", None, "//\nnew\n", None)
+    assert not j.path_for("a.txt").exists()  # nothing ran ahead of the held write
+    release.set()
+    j.flush()
+    assert not j.path_for("a.txt").exists()
+    assert texts(j.path_for("b.txt")) == ["//\nnew\n"]
+    assert j.error is None
+
+
+def test_close_writes_everything_asked_before_it(tmp_path, monkeypatch):
+    folder = tmp_path / "journal"
+    j = Journal(folder, tmp_path)
+    inside, release = hold_writes(monkeypatch)
+    for n in range(30):
+        j.record("a.txt", tmp_path / "a.txt", None, f"//\nedit {n}\n", None, durable=n % 2 == 0)
+    j.record("b.txt", tmp_path / "b.txt", None, "//\nsaved\n", None)
+    j.clear("b.txt")
+    assert inside.wait(10)
+    release.set()
+    j.close()  # quitting: the queue is drained before the lock goes
+    assert texts(j.path_for("a.txt")) == [f"//\nedit {n}\n" for n in range(30)]
+    assert not j.path_for("b.txt").exists()
+    [entry] = Journal(folder, tmp_path).pending()  # offered at the next start
+    assert entry.text == "//\nedit 29\n"
+
+
+def test_pending_reads_after_this_apps_own_queued_discards(tmp_path, monkeypatch):
+    folder = tmp_path / "journal"
+    old = Journal(folder, tmp_path)
+    old.record("a.txt", tmp_path / "a.txt", None, "//\nold\n", None)
+    crashed(old)
+    new = Journal(folder, tmp_path)
+    [entry] = new.pending()
+    inside, release = hold_writes(monkeypatch)
+    new.record("c.txt", tmp_path / "c.txt", None, "//\nc\n", None)
+    assert inside.wait(10)
+    new.discard(entry)  # queued behind the held write
+    release.set()
+    assert new.pending() == []  # flushed before reading: the discarded entry is not offered
 
 
 # --- two apps on one workspace (issue 14, item 5) ---------------------------------
@@ -75,6 +153,7 @@ def test_two_instances_keep_their_own_journals_and_see_each_other(tmp_path):
     one.record("a.txt", tmp_path / "a.txt", None, "//\nfrom one\n", None)
     two.record("a.txt", tmp_path / "a.txt", None, "//\nfrom two\n", None)
     two.clear("a.txt")  # two saved: one's journal is untouched
+    one.flush()
     assert one.path_for("a.txt").is_file()
     assert two.pending() == []  # one is running: its edits are its own
     two.record("a.txt", tmp_path / "a.txt", None, "//\nfrom two again\n", None)
@@ -103,6 +182,7 @@ def test_adopting_an_entry_moves_it_into_the_running_journal(tmp_path):
     new = Journal(folder, tmp_path)
     [entry] = new.pending()
     new.adopt(entry)
+    new.flush()
     assert not old.mine.exists()
     assert b"kept" in new.path_for("a.txt").read_bytes()
     assert new.pending() == []
@@ -151,11 +231,14 @@ def test_a_record_whose_path_leaves_the_workspace_is_refused(tmp_path):
 def test_a_symlink_at_the_journals_name_is_never_written_through(tmp_path):
     victim = tmp_path / "victim.txt"
     victim.write_text("precious\n")
-    j = Journal(tmp_path / "journal", tmp_path)
+    told: list[str] = []
+    j = Journal(tmp_path / "journal", tmp_path, on_error=told.append)
     j.path_for("a.txt").symlink_to(victim)  # planted where the next record goes
     j.record("a.txt", tmp_path / "a.txt", None, "//\nsecret edits\n", None)
+    j.flush()
     assert victim.read_text() == "precious\n"
     assert j.error is not None and "cannot write the journal" in j.error
+    assert told == [j.error]  # the app is told (from the writer thread)
 
 
 def test_the_journal_folder_is_private(tmp_path):
@@ -163,6 +246,7 @@ def test_the_journal_folder_is_private(tmp_path):
     assert stat.S_IMODE(os.stat(tmp_path / "journal").st_mode) == 0o700
     assert stat.S_IMODE(os.stat(j.mine).st_mode) == 0o700
     j.record("a.txt", tmp_path / "a.txt", None, "//\n", None)
+    j.flush()
     assert stat.S_IMODE(os.stat(j.path_for("a.txt")).st_mode) == 0o600
 
 

@@ -27,11 +27,15 @@ def build(root: Path, **options) -> FoonApp:
 
 
 async def settle(pilot) -> None:
-    """Wait for the workers (loading, saving, searching) and the screen to catch up."""
+    """Wait for the workers (loading, saving, searching), the journal's writer and the
+    screen to catch up."""
     await pilot.pause()
     await pilot.app.workers.wait_for_complete()
     await pilot.pause()
     await pilot.pause()
+    journal = getattr(pilot.app, "journal", None)
+    if journal is not None:
+        journal.flush()
 
 
 async def until(pilot, predicate, what: str, timeout: float = 10.0) -> None:

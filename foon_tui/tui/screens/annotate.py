@@ -52,6 +52,7 @@ from ..messages import (
     DraftChanged,
     EditUnit,
     FileChecked,
+    JournalFailed,
     Loaded,
     LoadFailed,
     MoveUnit,
@@ -108,6 +109,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.workspace = workspace
         self.session = session
         self.journal = journal
+        if journal is not None:  # told from the writer thread: a message is thread-safe
+            journal.on_error = lambda text: self.post_message(JournalFailed(text))
         self.completions = Completions(session)
         self.video_enabled = video
         self.video_headless = video_headless  # mpv without a window or sound (tests)
@@ -761,8 +764,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         else:
             self.journal.record(doc.display, doc.path, doc.fingerprint, text, draft,
                                 durable=durable)
-        if self.journal.error:
-            notify_text(self, self.journal.error, severity="error", timeout=10)
+
+    @on(JournalFailed)
+    def _journal_failed(self, event: JournalFailed) -> None:
+        notify_text(self, event.text, severity="error", timeout=10)
 
     @on(DraftChanged)
     def _draft_changed(self) -> None:
