@@ -99,6 +99,7 @@ class Session:
         self._hints: tuple[int, dict] | None = None
         self._seen: dict[str, Fingerprint | None] = {}  # files as read, for refresh()
         self._names: dict[Path, str] = {}  # subgraph path -> display name
+        self._predictor = None  # (generation, predict.Predictor), built in a worker
         self.loaded = False
         self.generation = 0  # bumped whenever the index changes, for caches
 
@@ -291,6 +292,31 @@ class Session:
     def warm(self) -> None:
         """Build the context and the id hints now (in a worker), not on the next keystroke."""
         _ = self.context, self.hints
+
+    @property
+    def predictor(self):
+        """The latest :class:`~foon_tui.annotate.predict.Predictor` built (None before the
+        first): the UI asks it on every key, and never waits for a build."""
+        p = self._predictor
+        return p[1] if p is not None else None
+
+    def build_predictor(self) -> bool:
+        """(Re)build the predictor from the universal FOON as it is now, when it changed
+        since the last build (in a worker: ~0.1 s for 4,400 units). True when rebuilt."""
+        from .predict import Predictor
+
+        with self.lock:  # a snapshot under the lock; the indexing outside it
+            generation = self.generation
+            if not self.loaded or (self._predictor is not None
+                                   and self._predictor[0] == generation):
+                return False
+            index = self.index
+            units = [(u, len({p.file for p in index.provenance(u)})) for u in index]
+        built = Predictor(units)
+        with self.lock:
+            if self._predictor is None or self._predictor[0] < generation:
+                self._predictor = (generation, built)
+        return True
 
     @property
     def hints(self) -> dict[str, dict[str, int]]:

@@ -1,0 +1,272 @@
+"""What the universal FOON predicts for the unit being typed.
+
+Most units an annotator writes look like units the universal FOON already has. A
+:class:`Predictor` is built once from the universal FOON's units (in a worker) and
+indexed so that each question is a dict lookup, never a scan of the units:
+
+- :meth:`Predictor.motions`: after the inputs, the motions that units with those
+  inputs use, most frequent first: units with exactly these inputs first, then units
+  with these labels (any states), then units sharing some of the labels;
+- :meth:`Predictor.outputs`: after the motion, whole output proposals that units with
+  this motion and these inputs produce (same three tiers), ranked by how many files
+  have them;
+- :meth:`Predictor.states`: the states a label usually has as an input or an output.
+
+"Frequent" counts files: a unit found in three subgraph files weighs three, so what
+many annotators wrote ranks above what one file repeats.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from ..model import FunctionalUnit, ObjectKey, ObjectNode, State
+
+Side = Literal["in", "out"]
+LIMIT = 8
+VOTERS = 64  # the items of each shared label that vote in the overlap tier
+_CACHE_LIMIT = 512  # answers kept per question (the same draft is asked on every key)
+
+# The tiers of an answer, best first.
+EXACT, LABELS, OVERLAP = "exact", "labels", "overlap"
+_TIERS = (EXACT, LABELS, OVERLAP)
+
+
+@dataclass(frozen=True, slots=True)
+class Prediction:
+    """A predicted motion, with how many files' units back it and how closely they match."""
+
+    motion: str
+    files: int
+    tier: str  # EXACT: these very inputs; LABELS: these labels; OVERLAP: some labels
+
+
+@dataclass(frozen=True, slots=True)
+class Proposal:
+    """Whole outputs that universal units with this motion and inputs produce."""
+
+    outputs: tuple[ObjectNode, ...]
+    files: int  # files that have a unit with this motion, matching inputs and these outputs
+    tier: str
+
+    def describe(self) -> str:
+        return " + ".join(describe_object(o) for o in self.outputs)
+
+
+@dataclass(frozen=True, slots=True)
+class UsualStates:
+    """States a label often has on one side of a unit, and in how many files."""
+
+    states: tuple[State, ...]
+    files: int
+
+    def describe(self) -> str:
+        return ", ".join(describe_state(s) for s in self.states)
+
+
+def describe_state(s: State) -> str:
+    if s.related is not None:
+        return f"{s.label} [{','.join(s.related)}]"
+    if s.ingredients is not None:
+        return f"{s.label} {{{','.join(s.ingredients)}}}"
+    return s.label
+
+
+def describe_object(o: ObjectNode) -> str:
+    if not o.states:
+        return o.label
+    return f"{o.label} ({', '.join(describe_state(s) for s in o.states)})"
+
+
+def object_key(label: str, states: Iterable[tuple[str, str]]) -> ObjectKey | None:
+    """The identity of an object typed as ``label`` and (state, relation text) pairs, as
+    the model computes it; None for an object with no label yet."""
+    label = " ".join(label.split())
+    if not label:
+        return None
+    keys = []
+    for name, relation in states:
+        name = " ".join(name.split())
+        if not name:
+            continue
+        rel = relation.strip()
+        items = tuple(i.strip() for i in rel[1:].rstrip("]}").split(",") if i.strip())
+        if rel.startswith("["):
+            keys.append(State(name, related=items).key)
+        elif rel.startswith("{"):
+            keys.append(State(name, ingredients=items).key)
+        else:
+            keys.append(State(name).key)
+    return (label, tuple(sorted(keys)))
+
+
+def _labels(keys: Sequence[ObjectKey]) -> tuple[str, ...]:
+    return tuple(sorted(k[0] for k in keys))
+
+
+def _ranked(counts: dict, limit: int | None = None) -> list[tuple[object, int]]:
+    """(item, files), most files first; ties keep the order the items were first seen."""
+    items = sorted(counts.items(), key=lambda kv: -kv[1])
+    return items if limit is None else items[:limit]
+
+
+class Predictor:
+    """The universal FOON indexed for prediction; immutable once built.
+
+    ``units`` are (unit, files): each distinct unit with the number of files that have
+    it (at least 1).
+    """
+
+    def __init__(self, units: Iterable[tuple[FunctionalUnit, int]] = ()) -> None:
+        # inputs (sorted object keys) -> motion -> files, and likewise for the others;
+        # ranked on first use (most are never asked about), then kept.
+        by_inputs: dict[tuple, dict] = {}
+        by_labels: dict[tuple, dict] = {}
+        by_label: dict[str, dict] = {}
+        out_inputs: dict[tuple, dict] = {}
+        out_labels: dict[tuple, dict] = {}
+        out_label: dict[tuple, dict] = {}
+        states: dict[tuple, dict] = {}
+        self._outputs: dict[tuple, tuple[ObjectNode, ...]] = {}  # as first written
+        self._states: dict[tuple, tuple[State, ...]] = {}
+        self.units = 0
+        for unit, files in units:
+            if unit.motion is None:
+                continue
+            self.units += 1
+            files = max(1, files)
+            motion, ins, outs = unit.key  # the inputs' and outputs' keys, sorted
+            labels = _labels(ins)
+            if outs not in self._outputs:
+                self._outputs[outs] = unit.outputs
+            _add(by_inputs, ins, motion, files)
+            _add(by_labels, labels, motion, files)
+            _add(out_inputs, (motion, ins), outs, files)
+            _add(out_labels, (motion, labels), outs, files)
+            for label in set(labels):
+                _add(by_label, label, motion, files)
+                _add(out_label, (motion, label), outs, files)
+            for side, objs in (("in", unit.inputs), ("out", unit.outputs)):
+                for o in objs:
+                    sk = o.key[1]
+                    if sk not in self._states:
+                        self._states[sk] = o.states
+                    _add(states, (o.label, side), sk, files)
+        self._motions = {EXACT: _Ranked(by_inputs), LABELS: _Ranked(by_labels)}
+        self._motion_votes = _Ranked(by_label)
+        self._proposals = {EXACT: _Ranked(out_inputs), LABELS: _Ranked(out_labels)}
+        self._proposal_votes = _Ranked(out_label)
+        self.known_motions = frozenset(m for m, _ in out_inputs)
+        self._usual = _Ranked(states)
+        self._cache: dict[tuple, list] = {}
+
+    @classmethod
+    def from_index(cls, index) -> Predictor:
+        """From a :class:`~foon_tui.index.UniversalIndex` (files from each unit's copies)."""
+        return cls((u, len({p.file for p in index.provenance(u)})) for u in index)
+
+    # --- questions --------------------------------------------------------------
+    def motions(self, inputs: Sequence[ObjectKey], limit: int = LIMIT) -> list[Prediction]:
+        """Motions for a unit with ``inputs`` (object keys; order does not matter)."""
+        ins = tuple(sorted(inputs))
+        if not ins:
+            return []
+        return self._cached(("m", ins, limit), lambda: self._motions_for(ins, limit))
+
+    def _motions_for(self, ins: tuple, limit: int) -> list[Prediction]:
+        labels = _labels(ins)
+        tiers = {EXACT: self._motions[EXACT].get(ins, ()),
+                 LABELS: self._motions[LABELS].get(labels, ()),
+                 OVERLAP: _sort_votes(self._motion_votes, set(labels))}
+        return [Prediction(m, n, tier) for m, n, tier in _merge(tiers, limit)]
+
+    def outputs(self, inputs: Sequence[ObjectKey], motion: str,
+                limit: int = LIMIT) -> list[Proposal]:
+        """Output proposals for ``motion`` after ``inputs``, most files first."""
+        ins = tuple(sorted(inputs))
+        motion = " ".join(motion.split()).rstrip("*").rstrip()
+        if motion not in self.known_motions:
+            return []  # a motion being typed ("sl", "sli"): nothing to look up
+        return self._cached(("o", ins, motion, limit),
+                            lambda: self._outputs_for(ins, motion, limit))
+
+    def _outputs_for(self, ins: tuple, motion: str, limit: int) -> list[Proposal]:
+        labels = _labels(ins)
+        tiers = {EXACT: self._proposals[EXACT].get((motion, ins), ()),
+                 LABELS: self._proposals[LABELS].get((motion, labels), ()),
+                 OVERLAP: _sort_votes(self._proposal_votes,
+                                      {(motion, label) for label in labels})}
+        return [Proposal(self._outputs[k], n, tier) for k, n, tier in _merge(tiers, limit)]
+
+    def states(self, label: str, side: Side, limit: int = 3) -> list[UsualStates]:
+        """The state sets ``label`` has most often on ``side`` ('in' or 'out')."""
+        label = " ".join(label.split())
+        found = self._usual.get((label, side), ())
+        return [UsualStates(self._states[k], n) for k, n in found[:limit]]
+
+    def _cached(self, key: tuple, compute):
+        hit = self._cache.get(key)
+        if hit is None:
+            if len(self._cache) >= _CACHE_LIMIT:
+                self._cache.clear()
+            hit = self._cache[key] = compute()
+        return hit
+
+
+def _add(table: dict, key, item, files: int) -> None:
+    c = table.get(key)
+    if c is None:
+        table[key] = {item: files}
+    else:
+        c[item] = c.get(item, 0) + files
+
+
+class _Ranked:
+    """A table key -> {item: files}, each entry ranked (most files first) on first use."""
+
+    __slots__ = ("_raw", "_sorted")
+
+    def __init__(self, raw: dict) -> None:
+        self._raw = raw
+        self._sorted: dict = {}
+
+    def get(self, key, default=()):
+        hit = self._sorted.get(key)
+        if hit is None:
+            counts = self._raw.get(key)
+            if counts is None:
+                return default
+            hit = self._sorted[key] = _ranked(counts)
+        return hit
+
+
+def _sort_votes(votes: _Ranked, keys: set) -> list[tuple[object, int]]:
+    """Items under any of ``keys``: the most keys shared first, then the most files under
+    one key (the files a unit sharing two labels is in are not counted twice). Only each
+    key's most frequent items vote: "bowl" alone has hundreds."""
+    shared: Counter = Counter()
+    files: dict = {}
+    for k in keys:
+        for item, n in votes.get(k)[:VOTERS]:
+            shared[item] += 1
+            if n > files.get(item, 0):
+                files[item] = n
+    items = sorted(shared, key=lambda i: (-shared[i], -files[i]))
+    return [(i, files[i]) for i in items]
+
+
+def _merge(tiers: dict, limit: int) -> list[tuple[object, int, str]]:
+    """The tiers' items in tier order, each item once (in its best tier)."""
+    out: list[tuple[object, int, str]] = []
+    seen: set = set()
+    for tier in _TIERS:
+        for item, n in tiers[tier]:
+            if item not in seen:
+                seen.add(item)
+                out.append((item, n, tier))
+                if len(out) >= limit:
+                    return out
+    return out
