@@ -1,7 +1,10 @@
 """What the annotator's fields complete from: the universal FOON's words, ranked.
 
-:func:`rank` orders candidates in tiers (exact, prefix, word prefix, substring,
-fuzzy) and, within a tier, by how often the universal FOON uses them.
+:func:`rank` orders candidates by what the list shows: in tiers of match quality
+(exact, prefix, word prefix, substring, fuzzy) and, within a tier, by the count shown
+beside each (how often the universal FOON uses it). Before anything is typed the
+likely ones (``first``: the unit's own objects in a relation, the file's outputs for
+a goal) lead, marked as such in the list.
 :class:`Completions` is the completion source of the editor and the goal field: for
 a kind of field it gives the candidates with their counts, and the ones to offer
 first. It caches the vocabulary per index generation and open file.
@@ -50,20 +53,25 @@ def _tiers(q: str, counts: Mapping[str, int]) -> list[list[str]]:
 
 def rank(query: str, counts: Mapping[str, int], limit: int = LIMIT,
          first: Iterable[str] = ()) -> list[str]:
-    """Candidates for ``query``; ``first`` (e.g. the open file's outputs) lead each tier."""
+    """Candidates for ``query``: match quality, then count, then ``first``'s order.
+
+    ``first`` leads only while the query is empty; once something is typed the list
+    is ordered by what it shows (how well each matches, then its count), so the top
+    row is never a rarer word that merely sits in the unit.
+    """
     from rapidfuzz import fuzz, process
 
-    boosted = {c: n for n, c in enumerate(first)}
+    boosted = {c: n for n, c in enumerate(dict.fromkeys(first))}  # first sighting wins
     q = query.strip().lower()
 
-    def order(c: str) -> tuple:
-        return (boosted.get(c, len(boosted)), -counts.get(c, 0), c)
+    def by_count(c: str) -> tuple:
+        return (-counts.get(c, 0), boosted.get(c, len(boosted)), c)
 
     if not q:
-        return sorted(counts, key=order)[:limit]
+        return sorted(counts, key=lambda c: (boosted.get(c, len(boosted)), *by_count(c)))[:limit]
     out: list[str] = []
     for tier in _tiers(q, counts):
-        out.extend(sorted(tier, key=order))
+        out.extend(sorted(tier, key=by_count))
         if len(out) >= limit:
             return out[:limit]
     taken = set(out)
@@ -72,7 +80,7 @@ def rank(query: str, counts: Mapping[str, int], limit: int = LIMIT,
         hits = process.extract(q, [c.lower() for c in rest], scorer=fuzz.WRatio,
                                score_cutoff=72, limit=limit * 3)
         fuzzy = [(rest[i], score) for _, score, i in hits]
-        fuzzy.sort(key=lambda cs: (-round(cs[1] / 10), *order(cs[0])))
+        fuzzy.sort(key=lambda cs: (-round(cs[1] / 10), *by_count(cs[0])))
         out.extend(c for c, _ in fuzzy)
     return out[:limit]
 

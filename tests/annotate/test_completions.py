@@ -22,7 +22,22 @@ def test_rank_is_fuzzy_and_most_frequent_first(query, first):
     assert rank(query, counts)[0] == first
     assert rank("bo", counts)[:2] == ["bow tie", "bowl"]  # both prefixes: by frequency
     assert rank("pan", counts)[:2] == ["pancake", "frying pan"]  # prefix, then a word's
-    assert rank("e", counts, first=["eggplant"])[0] == "eggplant"
+    assert rank("", counts, first=["eggplant"])[0] == "eggplant"  # nothing typed: likely first
+
+
+def test_rank_follows_what_the_list_shows_match_then_count():
+    # issue 9: in a relation, '[pla' listed 'plastic bag 27' (in the unit) above 'plate 321'
+    counts = {"plate": 321, "plastic bag": 27, "cutting board": 90, "maple syrup": 40,
+              "plantain": 3, "apple": 500}
+    assert rank("pla", counts, first=["plastic bag"])[:3] == ["plate", "plastic bag", "plantain"]
+    # tiers: exact > prefix > word prefix > substring > fuzzy, each by count
+    counts = {"pan": 1, "pancake": 2, "panini": 9, "frying pan": 50, "saucepan": 80,
+              "span": 100, "pna": 5}
+    assert rank("pan", counts) == ["pan", "panini", "pancake", "frying pan", "span", "saucepan"]
+    # equal counts: the likely ones first, then by name
+    assert rank("b", {"bun": 3, "bag": 3, "bowl": 3}, first=["bowl"]) == ["bowl", "bag", "bun"]
+    # an object in the unit twice keeps its first place
+    assert rank("", {"a": 1, "b": 1, "c": 1}, first=["b", "c", "b"]) == ["b", "c", "a"]
 
 
 @pytest.fixture

@@ -31,6 +31,9 @@ def key_table(keymap: dict[str, str]) -> Table:
     table.add_row(Text("Always", style="bold underline"), "", "")
     table.add_row("ctrl+p", "command-palette", "Every action by name, with its key")
     table.add_row("tab / shift+tab", "", "Next / previous field, always (Enter or → takes a suggestion)")
+    table.add_row("suggestions", "", "Best match first (exact, prefix, word, substring, fuzzy), "
+                  "then the count shown; the top row is highlighted. In an empty field the "
+                  "unit's or file's own words lead, marked 'here'")
     return table
 
 

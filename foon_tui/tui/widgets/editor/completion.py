@@ -1,4 +1,4 @@
-"""Autocomplete from the universal FOON's vocabulary: fuzzy, most frequent first.
+"""Autocomplete from the universal FOON's vocabulary: best match, then most frequent.
 
 A :class:`CompletingInput` asks its
 :class:`~foon_tui.annotate.completions.CompletionSource` for candidates, ranks them
@@ -48,6 +48,7 @@ class SuggestionList(Static, can_focus=False):
         super().__init__("", id=id)
         self._items: list[str] = []
         self._counts: Mapping[str, int] = {}
+        self._lead: frozenset[str] = frozenset()
         self._highlighted: int | None = None
         self._geometry: tuple[int, int, int, int] | None = None
 
@@ -73,16 +74,22 @@ class SuggestionList(Static, can_focus=False):
             t.append(c, style=style)
             if self._counts.get(c):
                 t.append(f"  {self._counts[c]}", style="dim")
+            if c in self._lead:
+                t.append("  here", style="dim italic")  # why it leads an empty query
         self.update(t, layout=False)
 
-    def show_for(self, owner: CompletingInput, items: list[str], counts: Mapping[str, int]) -> None:
+    def show_for(self, owner: CompletingInput, items: list[str], counts: Mapping[str, int],
+                 lead: frozenset[str] = frozenset()) -> None:
+        """Show ``items`` in their order, the top one highlighted; ``lead`` are those
+        put first for being in this unit or file (marked "here")."""
         self.owner = owner
         if not items:
             self.hide()
             return
         self._items, self._counts, self._highlighted = items, counts, 0
+        self._lead = lead
         screen = self.screen
-        width = max(24, min(60, max(len(c) for c in items) + 10))
+        width = max(24, min(60, max(len(c) + 6 * (c in lead) for c in items) + 10))
         height = len(items) + 2
         region = owner.region
         y = region.bottom
@@ -157,7 +164,7 @@ class CompletingInput(Input):
         items = rank(query, counts, first=first)
         if len(items) == 1 and items[0] == query.strip():
             items = []  # nothing to offer beyond what is typed
-        box.show_for(self, items, counts)
+        box.show_for(self, items, counts, frozenset(first) if not query.strip() else frozenset())
 
     def close_suggestions(self) -> None:
         box = self.suggestions

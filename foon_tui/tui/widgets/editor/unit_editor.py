@@ -186,7 +186,7 @@ class UnitEditor(VerticalScroll):
     HELP = """\
 **Unit editor.** Type the input objects, the motion and the output objects.
 Labels, states and motions complete from the universal FOON (Down opens the list,
-Enter or → takes a suggestion). Tab and shift+Tab always move between fields. Relations are `[object]` or `{a,b}`.
+Enter or → takes the highlighted top suggestion: best match, then the count shown). Tab and shift+Tab always move between fields. Relations are `[object]` or `{a,b}`.
 Diagnostics below the form are those `foon validate` gives this unit in the file.
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).

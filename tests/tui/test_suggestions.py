@@ -1,0 +1,51 @@
+"""Pilot: the suggestion list is ordered by what it shows, its top row highlighted."""
+
+from __future__ import annotations
+
+import pytest
+from tests.helpers.app import build, demo_copy, settle
+
+pytestmark = pytest.mark.asyncio
+
+
+async def test_relation_list_is_match_then_count_with_the_top_row_highlighted(tmp_path):
+    # issue 9: '[pla' in an output's 'in' state offered the unit's 'plastic bag' (rare)
+    # above 'plate' (used more), so the shown counts and the order disagreed
+    root = demo_copy(tmp_path)
+    # the universal FOON knows both words; 'plate' is the one used more
+    units = [f"//\nO\t{food}\nS\twhole\nO\tplate\nS\tempty\nM\tplace\n"
+             f"O\tplate\nS\tcontains\t{{{food}}}\n" for food in ("apple", "pear", "plum")]
+    (root / "universal/plates.txt").write_text("".join(units) + "//\n")
+    (root / "universal/bag.txt").write_text(
+        "//\nO\tplastic bag\nS\tempty\nM\topen\nO\tplastic bag\nS\topen\n//\n")
+    text = (root / "foon.toml").read_text()
+    (root / "foon.toml").write_text(text.replace(
+        'universal = ["universal/pantry.txt"]', 'universal = ["universal"]'))
+    app = build(root)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        editor = app.main_screen.editor
+        label = editor._field(("in", 0, None, "label"))
+        label.focus()
+        await pilot.press("end", "ctrl+u", *"plastic bag")
+        relation = editor._field(("out", 0, 0, "relation"))
+        relation.focus()
+        await pilot.press("end", "ctrl+u", *"[pla")
+        await pilot.pause()
+        box = app.query_one("#suggestions")
+        assert box.open and box._items[:2] == ["plate", "plastic bag"]
+        counts = app.main_screen.editor.candidates("relation")[0]
+        assert counts["plate"] > counts["plastic bag"]
+        assert box.highlighted == 0 and box.current() == "plate"
+        painted = box.content  # the Text painted into the box
+        assert painted.plain.split("\n")[0].startswith("plate")
+        lit = [s for s in painted.spans if "reverse" in str(s.style)]
+        assert [painted.plain[s.start:s.end] for s in lit] == ["plate"]  # the top row
+        await pilot.press("enter")
+        await pilot.pause()
+        assert editor.draft.outputs[0].states[0].relation == "[plate]"
+        # nothing typed: the unit's own objects lead, marked "here"
+        await pilot.press("end", "ctrl+u")
+        await pilot.pause()
+        assert box.open and box._items[:3] == ["plastic bag", "water", "kettle"]
+        assert "here" in box.content.plain.split("\n")[0]
