@@ -157,7 +157,7 @@ class FoonApp(App):
         app's queue gets to them (the keys already queued are held too)."""
         self._holds = max(0, self._holds - 1)
         if self._held_keys is not None and not self._holds:
-            self.call_next(self._replay_keys)
+            self.call_later(self._replay_keys)  # a message: runs even if the app is idle
 
     async def _replay_keys(self) -> None:
         held = self._held_keys

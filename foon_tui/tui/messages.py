@@ -82,10 +82,11 @@ class TogglePane(Message):
 
 @dataclass(eq=False)
 class PickFile(Message):
-    """Let the user pick one of ``files`` (or type a path); ``chosen`` gets the answer."""
+    """Let the user pick one of the files ``list_files`` finds (run in the picker's
+    worker), or type a path; ``chosen`` gets the answer."""
 
     title: str
-    files: list[Path]
+    list_files: Callable[[], list[Path]]
     root: Path
     current: Path | None
     chosen: Callable[[Path | None], Any]

@@ -81,7 +81,7 @@ from ..widgets.video.actions import VideoActions
 from ..widgets.video.pane import VideoPane
 from ..widgets.video.target import EditorTarget
 from .dialogs import conflict_dialog
-from .files import NEW, NewFileScreen, file_picker, media_picker
+from .files import NEW, NewFileScreen, file_picker, media_picker, subgraph_lister
 from .handon import HandOnActions
 
 NARROW = 120  # below this many columns the side column is hidden by default
@@ -846,24 +846,9 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         return doc
 
     # --- files -----------------------------------------------------------------
-    def file_choices(self) -> list[tuple[str, Path, str]]:
-        """(shown name, path, note) of every subgraph file, and of new ones not saved."""
-        files = []
-        for p in self.session.subgraph_paths():
-            shown = self.session.display(p)
-            doc = self.session.documents.get(shown)
-            r = self.session.results.get(shown)
-            note = f"{len(r.subgraph.units)} units" if r is not None else ""
-            if doc is not None and doc.dirty:
-                note += " · modified"
-            files.append((shown, p, note))
-        for shown, doc in self.session.documents.items():
-            if not doc.exists and all(f[0] != shown for f in files):
-                files.append((shown, doc.path, "new, not saved"))
-        return files
-
     def action_open_file(self) -> None:
-        self.app.push_screen(file_picker(self.file_choices()), self._picked)
+        self.app.push_screen(file_picker(subgraph_lister(self.session), keys=self.app),
+                             self._picked)
 
     def _picked(self, choice: str | None) -> None:
         if choice == NEW:
@@ -892,7 +877,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     @on(PickFile)
     def _pick_file(self, event: PickFile) -> None:
         event.stop()
-        picker = media_picker(event.title, event.files, root=event.root, current=event.current)
+        picker = media_picker(event.title, event.list_files, root=event.root,
+                              current=event.current, keys=self.app)
         self.app.push_screen(picker, lambda v: event.chosen(Path(v) if v else None))
 
     # --- search ------------------------------------------------------------------

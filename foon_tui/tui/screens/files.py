@@ -1,24 +1,46 @@
-"""Pick a file (a subgraph, a video, a timestamp log) and create subgraph files."""
+"""Pick a file (a subgraph, a video, a timestamp log) and create subgraph files.
+
+The picker lists its folder in a thread worker (a workspace on a slow disk or a
+network share must not freeze the keys); it shows a loading list meanwhile, and the
+keys typed before the listing arrives are kept: the filter text as typed, the moves
+and the Enter applied once it is there.
+"""
 
 from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar, Protocol
 
 from rich.text import Text
-from textual import on
+from textual import on, work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
+from textual.message import Message
 from textual.screen import ModalScreen
 from textual.widgets import Button, Input, OptionList, Select, Static
 from textual.widgets.option_list import Option
 
 from ...annotate.completions import rank
+from ...errors import os_reason
+
+if TYPE_CHECKING:
+    from ...annotate.session import Session
 
 NEW = "__new__"  # the answer of the picker's "new file" entry
+
+Entry = tuple[str, str, str]  # (shown name, value, note)
+
+
+class KeyHold(Protocol):
+    """Who keeps the keys typed meanwhile (the app's key-ordering layer)."""
+
+    def hold_keys(self) -> None: ...
+
+    def release_keys(self) -> None: ...
 
 
 def fuzzy_filter(query: str, names: list[str]) -> list[str]:
@@ -35,9 +57,11 @@ def substring_filter(query: str, names: list[str]) -> list[str]:
 class Picker(ModalScreen[str | None]):
     """Pick one entry (type to filter); returns its value, NEW, or None when cancelled.
 
-    ``entries`` are (shown name, value, note). The file picker ranks fuzzily and
-    offers a new file; the video and log pickers keep names that contain the text and
-    take any existing path typed in (relative to ``root``).
+    ``list_entries`` runs in a worker thread and returns (shown name, value, note)
+    entries. The file picker ranks fuzzily and offers a new file; the video and log
+    pickers keep names that contain the text and take any existing path typed in
+    (relative to ``root``). ``keys`` holds the keys typed after an Enter that waits
+    for the listing, and (``hold_keys``) after a choice, until its file is open.
     """
 
     BINDINGS: ClassVar = [
@@ -50,21 +74,32 @@ class Picker(ModalScreen[str | None]):
         Binding("enter", "choose", show=False, priority=True),
     ]
 
-    def __init__(self, title: str, entries: list[tuple[str, str, str]], *,
+    @dataclass(eq=False)
+    class Listed(Message):
+        """The worker listed the entries (``error``: why some could not be)."""
+
+        entries: list[Entry]
+        error: str = ""
+
+    def __init__(self, title: str, list_entries: Callable[[], list[Entry]], *,
                  filter: Callable[[str, list[str]], list[str]] = substring_filter,
                  new: str | None = None, root: Path | None = None,
                  placeholder: str = "type to filter", hint: str = "Enter chooses · Esc cancels",
-                 hold_keys: bool = False) -> None:
+                 hold_keys: bool = False, keys: KeyHold | None = None) -> None:
         super().__init__()
         self.title_text = title
-        self.entries = entries
+        self.list_entries = list_entries
+        self.entries: list[Entry] | None = None  # None until the listing arrives
         self.filter = filter
         self.new = new  # the label of a "new file" entry, if there is one
         self.root = root  # typed paths are taken, relative to it
         self.placeholder = placeholder
         self.hint = hint
         self.hold_keys = hold_keys  # the keys after a choice wait until its file is open
+        self.keys = keys
         self._filled_for: str | None = None
+        self._moves = 0  # up/down typed before the listing arrived
+        self._choose_when_listed = False  # Enter typed before it arrived
 
     def compose(self) -> ComposeResult:
         with Vertical(id="picker-box", classes="dialog"):
@@ -75,10 +110,37 @@ class Picker(ModalScreen[str | None]):
             yield Static(Text(self.hint, style="dim"))
 
     def on_mount(self) -> None:
-        self._fill("")
+        self.query_one("#picker-list", OptionList).loading = True
         self.set_focus(self.query_one("#picker-filter", Input))
+        self._list_worker()
+
+    @work(thread=True, exclusive=True, group="picker-list")
+    def _list_worker(self) -> None:
+        try:
+            entries = self.list_entries()
+        except OSError as exc:
+            where = exc.filename or "the folder"
+            self.post_message(self.Listed([], f"{where}: cannot list it: {os_reason(exc)}"))
+            return
+        self.post_message(self.Listed(entries))
+
+    @on(Listed)
+    def _listed(self, event: Listed) -> None:
+        self.entries = event.entries
+        self.query_one("#picker-list", OptionList).loading = False
+        ol = self._list()
+        self._error(event.error)
+        if self._moves and ol.option_count:
+            ol.highlighted = self._moves % ol.option_count
+        if self._choose_when_listed:
+            self._choose_when_listed = False
+            self.action_choose()
+            if self.keys is not None:
+                self.keys.release_keys()  # the hold of the Enter that waited
 
     def _fill(self, query: str) -> None:
+        if self.entries is None:
+            return  # still listing: filled with what is typed then
         self._filled_for = query
         by_name = {shown: (value, note) for shown, value, note in self.entries}
         options = []
@@ -114,6 +176,11 @@ class Picker(ModalScreen[str | None]):
         return path.resolve() if path.is_file() else None
 
     def action_choose(self) -> None:
+        if self.entries is None:  # choose once listed; the keys after it wait till then
+            if not self._choose_when_listed and self.keys is not None:
+                self.keys.hold_keys()
+            self._choose_when_listed = True
+            return
         ol = self._list()
         typed = self.query_one("#picker-filter", Input).value.strip()
         path = self._typed_path(typed)
@@ -125,9 +192,8 @@ class Picker(ModalScreen[str | None]):
             self._error(f"{typed}: no such file")
 
     def _choose(self, value: str | None) -> None:
-        hold = getattr(self.app, "hold_keys", None)
-        if self.hold_keys and hold is not None and value not in (None, NEW):
-            hold()
+        if self.hold_keys and self.keys is not None and value not in (None, NEW):
+            self.keys.hold_keys()  # released once the file is open
         self.dismiss(value)
 
     def _error(self, text: str) -> None:
@@ -143,6 +209,9 @@ class Picker(ModalScreen[str | None]):
         return self.new is not None if action == "new" else True
 
     def action_move(self, delta: int) -> None:
+        if self.entries is None:
+            self._moves += delta
+            return
         ol = self._list()
         if ol.option_count:
             ol.highlighted = ((ol.highlighted or 0) + delta) % ol.option_count
@@ -154,26 +223,57 @@ class Picker(ModalScreen[str | None]):
         self.dismiss(None)
 
 
-def file_picker(files: list[tuple[str, Path, str]]) -> Picker:
-    """Pick a subgraph file of the workspace; ``files``: (shown name, path, note)."""
-    entries = [(shown, str(path), f"  {note}" if note else "") for shown, path, note in files]
-    return Picker("Open a subgraph file", entries, filter=fuzzy_filter,
+def subgraph_lister(session: Session) -> Callable[[], list[Entry]]:
+    """The file picker's listing: every subgraph file on disk (found in the worker)
+    with its units and whether it is modified, and the new files not saved yet. What
+    the session knows is taken now, on the UI thread; the worker only reads the disk."""
+    known = {}
+    for shown, r in session.results.items():
+        known[shown] = f"{len(r.subgraph.units)} units"
+    for shown, doc in session.documents.items():
+        if doc.dirty:
+            known[shown] = known.get(shown, "") + " · modified"
+    unsaved = [(shown, doc.path) for shown, doc in session.documents.items() if not doc.exists]
+
+    def entries() -> list[Entry]:
+        files = []
+        for p in session.subgraph_paths():
+            shown = session.display(p)
+            files.append((shown, p, known.get(shown, "")))
+        listed = {f[0] for f in files}
+        files.extend((shown, path, "new, not saved") for shown, path in unsaved
+                     if shown not in listed)
+        return [(shown, str(path), f"  {note}" if note else "") for shown, path, note in files]
+
+    return entries
+
+
+def file_picker(list_entries: Callable[[], list[Entry]], *,
+                keys: KeyHold | None = None) -> Picker:
+    """Pick a subgraph file of the workspace (``list_entries``: see :func:`subgraph_lister`)."""
+    return Picker("Open a subgraph file", list_entries, filter=fuzzy_filter,
                   new="+ new subgraph file…",
-                  hint="Enter opens · ctrl+t new file · Esc cancels", hold_keys=True)
+                  hint="Enter opens · ctrl+t new file · Esc cancels", hold_keys=True,
+                  keys=keys)
 
 
-def media_picker(title: str, files: list[Path], *, root: Path,
-                 current: Path | None = None) -> Picker:
-    """Pick a video or a timestamp log: the workspace's files, or any path typed in."""
+def media_picker(title: str, list_files: Callable[[], list[Path]], *, root: Path,
+                 current: Path | None = None, keys: KeyHold | None = None) -> Picker:
+    """Pick a video or a timestamp log: the files ``list_files`` finds (in the picker's
+    worker), or any path typed in."""
     root = root.resolve()
-    entries = []
-    for path in files:
-        try:
-            shown = path.relative_to(root).as_posix()
-        except ValueError:
-            shown = str(path)
-        entries.append((shown, str(path), "  (current)" if path == current else ""))
-    return Picker(title, entries, root=root,
+
+    def entries() -> list[Entry]:
+        out = []
+        for path in list_files():
+            try:
+                shown = path.relative_to(root).as_posix()
+            except ValueError:
+                shown = str(path)
+            out.append((shown, str(path), "  (current)" if path == current else ""))
+        return out
+
+    return Picker(title, entries, root=root, keys=keys,
                   placeholder="type to filter, or a path (relative to the workspace)")
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 import asyncio
 import os
 from collections.abc import Awaitable, Iterable, Sequence
+from functools import partial
 from pathlib import Path
 from typing import Any, Literal, Protocol
 
@@ -320,14 +321,14 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         if self.subgraph is not None:
             folders.append(self.subgraph.parent)
         title = "Choose the video for " + (self.subgraph.name if self.subgraph else "this file")
-        self.post_message(PickFile(title, list_videos(folders), self.root, self.video,
+        self.post_message(PickFile(title, partial(list_videos, folders), self.root, self.video,
                                    self.choose_video))
 
     def pick_log(self) -> None:
         folders = [*self.log_dirs]
         if self.video is not None:
             folders.append(self.video.parent)
-        files = list_media(folders, LOG_SUFFIXES_IN_LOG_DIRS)
+        files = partial(list_media, folders, LOG_SUFFIXES_IN_LOG_DIRS)  # listed in a worker
         self.post_message(PickFile("Choose the timestamp log", files, self.root, self.timelog,
                                    self.choose_log))
 
