@@ -19,7 +19,6 @@ from textual import events, on
 from textual.app import App, SystemCommand
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 from textual.screen import Screen
-from textual.widget import AwaitMount
 from textual.widgets import Input
 
 from ..annotate.journal import Journal
@@ -27,6 +26,7 @@ from ..annotate.session import Session
 from ..annotate.trust import resolve as resolve_trust
 from ..annotate.workspace import Workspace
 from .keymap import GLOBAL, GROUPS, bindings, check_keymap, effective_keys
+from .keyorder import OrderedKeysApp
 from .messages import AllSaved, Loaded
 from .screens.annotate import AnnotateScreen
 from .screens.dialogs import quit_dialog, restore_dialog
@@ -61,17 +61,7 @@ class FileCommands(Provider):
         self.app.main_screen.open_path(path)
 
 
-def type_into(field: Input, text: str) -> None:
-    """What Textual's Input does with a printable key."""
-    field._restart_blink()
-    selection = field.selection
-    if selection.is_empty:
-        field.insert_text_at_cursor(text)
-    else:
-        field.replace(text, *selection)
-
-
-class FoonApp(App):
+class FoonApp(OrderedKeysApp):
     CSS_PATH = "app.tcss"
     TITLE = "foon"
     BINDINGS = bindings(GLOBAL)
@@ -92,8 +82,6 @@ class FoonApp(App):
         self.keymap_in_use: dict[str, str] = {}
         self._screen_options = {"video": video, "video_headless": video_headless,
                                 "watch_interval": watch_interval}
-        self._held_keys: list[events.Key] | None = None  # keys waiting for a file to open
-        self._holds = 0
 
     def get_default_screen(self) -> AnnotateScreen:
         return AnnotateScreen(self.workspace, self.session, self.journal,
@@ -115,73 +103,6 @@ class FoonApp(App):
         for w in warnings:
             self.notify(w, severity="warning", timeout=10, markup=False)
         ask_trust(self)  # the workspace's mpv options that need the user's word
-
-    # --- keys land where they were typed ---------------------------------------------
-    # Textual hands a key to the focused widget's queue, and a key the widget does not
-    # take (Tab, Backspace, Enter) comes back to the app's bindings only after bubbling
-    # through every container's queue: on a loaded machine the letters typed after it
-    # reach the old field first. Those keys, and the letters for a text field, are
-    # applied here instead, one at a time in the app's own loop, so focus and
-    # selection move before the next key is read.
-    async def on_event(self, event: events.Event) -> None:
-        if isinstance(event, events.Key) and not event.is_forwarded:
-            if self._held_keys is not None:
-                self._held_keys.append(event)  # a file is opening: they are for it
-                return
-            if await self._key_in_field(event):
-                return
-        await super().on_event(event)
-
-    async def _key_in_field(self, event: events.Key) -> bool:
-        focused = self.focused
-        if focused is None or self.screen.maximized is not None:
-            return False
-        self.app_focus = True
-        self.screen._clear_tooltip()
-        if await self._check_bindings(event.key, priority=True):
-            return True
-        if event.is_printable and isinstance(focused, Input):
-            type_into(focused, event.character or "")
-            return True
-        return await self._check_bindings(event.key)  # the widget's, then up to the app
-
-    def hold_keys(self) -> None:
-        """Keep the keys typed from now on until :meth:`release_keys` (a file opening,
-        a dialog mounting); holds nest."""
-        self._holds += 1
-        if self._held_keys is None:
-            self._held_keys = []
-
-    def release_keys(self) -> None:
-        """End a hold; after the last, the held keys are applied in order once the
-        app's queue gets to them (the keys already queued are held too)."""
-        self._holds = max(0, self._holds - 1)
-        if self._held_keys is not None and not self._holds:
-            self.call_later(self._replay_keys)  # a message: runs even if the app is idle
-
-    async def _replay_keys(self) -> None:
-        held = self._held_keys
-        while held and not self._holds:  # a replayed key may hold again (ctrl+o)
-            event = held.pop(0)
-            if not await self._key_in_field(event):
-                await super().on_event(event)
-        if held is self._held_keys and not held and not self._holds:
-            self._held_keys = None
-
-    def push_screen(self, screen, callback=None, wait_for_dismiss: bool = False, *,
-                    mode: str | None = None):
-        # A dialog mounts in its own turn: the keys typed meanwhile are for it.
-        result = super().push_screen(screen, callback, wait_for_dismiss, mode=mode)
-        if isinstance(result, AwaitMount):
-            self.hold_keys()
-            self.call_next(self._release_after, result)
-        return result
-
-    async def _release_after(self, mounting: AwaitMount) -> None:
-        try:
-            await mounting
-        finally:
-            self.release_keys()
 
     @on(events.DescendantFocus)
     def _freeze_blink(self, event: events.DescendantFocus) -> None:

@@ -12,7 +12,7 @@ import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, ClassVar, Protocol
+from typing import TYPE_CHECKING, ClassVar
 
 from rich.text import Text
 from textual import on, work
@@ -26,6 +26,7 @@ from textual.widgets.option_list import Option
 
 from ...annotate.completions import rank
 from ...errors import os_reason
+from ..keyorder import KeyHold
 
 if TYPE_CHECKING:
     from ...annotate.session import Session
@@ -33,14 +34,6 @@ if TYPE_CHECKING:
 NEW = "__new__"  # the answer of the picker's "new file" entry
 
 Entry = tuple[str, str, str]  # (shown name, value, note)
-
-
-class KeyHold(Protocol):
-    """Who keeps the keys typed meanwhile (the app's key-ordering layer)."""
-
-    def hold_keys(self) -> None: ...
-
-    def release_keys(self) -> None: ...
 
 
 def fuzzy_filter(query: str, names: list[str]) -> list[str]:
