@@ -84,14 +84,18 @@ def object_draft(o: ObjectNode, keep: bool = True) -> ObjectDraft:
     )
 
 
+def unit_times(u: FunctionalUnit) -> tuple[str, str]:
+    """The unit's motion start and end as written ("" when it has none)."""
+    m = u.motion
+    if m is None or not m.spans:
+        return "", ""
+    return m.spans[0].start.text, m.spans[0].end.text
+
+
 def draft_from_unit(u: FunctionalUnit) -> UnitDraft:
     m = u.motion
-    start = end = ""
-    label = ""
-    if m is not None:
-        label = m.label + ("*" if m.composite else "")
-        if m.spans:
-            start, end = m.spans[0].start.text, m.spans[0].end.text
+    label = m.label + ("*" if m.composite else "") if m is not None else ""
+    start, end = unit_times(u)
     return UnitDraft(
         inputs=[object_draft(o) for o in u.inputs],
         motion=label,

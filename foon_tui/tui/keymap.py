@@ -127,11 +127,16 @@ COMPLETION: list[KeySpec] = [
 # Each action is video('<command>'[, argument]), run by VideoActions.
 
 
+def _video_action(command: str) -> str:
+    """``"seek -1"`` -> ``"video('seek', -1)"``."""
+    name, _, argument = command.partition(" ")
+    return f"video('{name}', {argument})" if argument else f"video('{name}')"
+
+
 def _video(ident: str, keys: str, command: str, description: str, help: str, *,
            show: bool = False) -> KeySpec:
-    name, _, argument = command.partition(" ")
-    action = f"video('{name}', {argument})" if argument else f"video('{name}')"
-    return KeySpec(ident, keys, action, description, help, show=show, priority=True)
+    return KeySpec(ident, keys, _video_action(command), description, help, show=show,
+                   priority=True)
 
 
 VIDEO: list[KeySpec] = [
@@ -167,6 +172,52 @@ VIDEO: list[KeySpec] = [
            "Choose the video for this file (overrides its # Source: header)"),
     _video("video-open-log", "alt+shift+t", "choose_log", "Choose log",
            "Choose the timestamp log (SRT, WebVTT or time<TAB>text) to follow"),
+    _video("video-mode", "f12,ctrl+l", "enter_mode", "Video mode",
+           "Enter video mode: plain keys drive the player (Esc leaves)", show=True),
+]
+
+# Video mode (ELAN and VIA habits): plain keys, bound on the video pane's status line,
+# which has the focus only while the mode is on, so they never reach a text field and
+# do not collide with other panes' keys. Same video('<command>') actions as above.
+
+
+def _mode(ident: str, keys: str, command: str, description: str, help: str, *,
+          show: bool = True) -> KeySpec:
+    return KeySpec(ident, keys, _video_action(command), description, help, show=show)
+
+
+VIDEO_MODE: list[KeySpec] = [
+    KeySpec("video-mode-leave", "escape", "leave_mode", "Leave",
+            "Leave video mode (focus goes back where it was)", palette=False),
+    _mode("video-mode-play", "space,k", "toggle_pause", "Play/pause", "Play or pause"),
+    _mode("video-mode-back", "j", "shuttle 'j'", "◀◀",
+          "Play backward; again plays faster (shuttle 1x, 2x, 4x, 8x)"),
+    _mode("video-mode-forward", "l", "shuttle 'l'", "▶▶",
+          "Play forward; again plays faster (shuttle 1x, 2x, 4x, 8x)"),
+    _mode("video-mode-frame-back", "comma", "frame_back", "Frame ◀",
+          "Step one frame back (pauses)", show=False),
+    _mode("video-mode-frame-forward", "full_stop", "frame_forward", "Frame ▶",
+          "Step one frame forward (pauses)", show=False),
+    _mode("video-mode-seek-back", "left", "seek -5", "-5 s", "Seek back 5 seconds",
+          show=False),
+    _mode("video-mode-seek-forward", "right", "seek 5", "+5 s", "Seek forward 5 seconds",
+          show=False),
+    _mode("video-mode-mark-start", "left_square_bracket", "mark_start", "[ start",
+          "Set the unit's motion start to the playhead (a start after the end moves the end)"),
+    _mode("video-mode-mark-end", "right_square_bracket", "mark_end", "] end",
+          "Set the unit's motion end to the playhead"),
+    _mode("video-mode-faster", "plus,equals_sign", "faster", "Faster",
+          "Play faster (0.1x to 4x in steps)", show=False),
+    _mode("video-mode-slower", "minus", "slower", "Slower", "Play slower (0.1x to 4x in steps)",
+          show=False),
+    _mode("video-mode-add-unit", "a", "add_unit", "Add unit",
+          "Start a new unit at the playhead, placed in time order (VIA's a)"),
+    _mode("video-mode-goto-start", "s", "goto_start", "To start",
+          "Go to the unit's start", show=False),
+    _mode("video-mode-goto-end", "e", "goto_end", "To end", "Go to the unit's end", show=False),
+    _mode("video-mode-segment", "enter", "segment", "Segment",
+          "Segmentation (ELAN): end the current unit's motion at the playhead and start the "
+          "next unit's there; new units are filled in after Esc"),
 ]
 
 
@@ -182,6 +233,7 @@ GROUPS: dict[str, list[KeySpec]] = {
     "Editor": EDITOR,
     "Units": UNITS,
     "Video": VIDEO,
+    "Video mode": VIDEO_MODE,
     "Suggestions": COMPLETION,
 }
 

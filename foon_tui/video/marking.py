@@ -138,10 +138,16 @@ def check_start(start: str, reading: Reading) -> float:
                      reading)
 
 
+def check_end(end: str, reading: Reading) -> float:
+    """A unit's end in seconds, or MarkRefused saying why there is none."""
+    return _required(end, "end", "the unit has no end time: mark it (or type it) first",
+                     reading)
+
+
 def check_span(start: str, end: str, reading: Reading) -> tuple[float, float]:
     """The span to play for a unit, or MarkRefused saying which field is missing."""
     a = check_start(start, reading)
-    b = _required(end, "end", "the unit has no end time: mark it (or type it) first", reading)
+    b = check_end(end, reading)
     if b <= a:
         raise MarkRefused(
             f"the unit's end {end.strip()} is not after its start {start.strip()}: "

@@ -30,7 +30,7 @@ from foon_tui.times import Reading, TimeFormat
 from foon_tui.annotate.config import VideoSection
 from foon_tui.video.controller import find_timelog, find_video, source_candidates
 from foon_tui.tui.widgets.video.actions import VideoActions
-from foon_tui.tui.widgets.video.keys import VIDEO
+from foon_tui.tui.widgets.video.keys import VIDEO, VIDEO_MODE
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
 
@@ -63,6 +63,9 @@ class FieldsTarget:
 
     def describe(self) -> str:
         return "unit 1 (pour)"
+
+    def unit_number(self) -> int | None:
+        return None
 
 
 class Host(VideoActions, App):
@@ -446,9 +449,17 @@ async def test_pane_commands_are_checked() -> None:
         await asyncio.sleep(0)
 
 
+PLAIN = {"space": " ", "comma": ",", "full_stop": ".", "left_square_bracket": "[",
+         "right_square_bracket": "]", "plus": "+", "equals_sign": "=", "minus": "-",
+         "enter": "\r", "escape": "\x1b", "left": "\x1b[D", "right": "\x1b[C",
+         "f12": "\x1b[24~", "ctrl+l": "\x0c"}
+
+
 def _xterm_bytes(key: str) -> str:
     """What a terminal (xterm, tmux) sends for ``key`` such as alt+shift+j or alt+left."""
     arrows = {"left": "D", "right": "C", "up": "A", "down": "B"}
+    if key in PLAIN or len(key) == 1:
+        return PLAIN.get(key, key)
     parts = key.split("+")
     name = parts[-1]
     assert parts[0] == "alt", key
@@ -474,6 +485,23 @@ def test_every_video_key_survives_a_terminal(spec) -> None:
             events += parser.feed("")  # end of input: flush a lone ESC + letter
         assert [e.key for e in events] == [key], f"{spec.id}: {key} arrives as {events}"
         assert key not in taken, f"{spec.id}: {key} is already {taken.get(key)}"
+
+
+@pytest.mark.parametrize("spec", VIDEO_MODE, ids=lambda s: s.id)
+def test_every_video_mode_key_survives_a_terminal(spec) -> None:
+    """Video mode's plain keys, as a terminal sends them, reach Textual as the bound key,
+    and no two of the mode's keys are the same."""
+    from textual._parser import ParseError
+    from textual._xterm_parser import XTermParser
+
+    taken = {k: s.id for s in VIDEO_MODE if s is not spec for k in s.keys.split(",")}
+    for key in spec.keys.split(","):
+        parser = XTermParser()
+        events = list(parser.feed(_xterm_bytes(key)))
+        with contextlib.suppress(ParseError):
+            events += parser.feed("")
+        assert [e.key for e in events] == [key], f"{spec.id}: {key} arrives as {events}"
+        assert key not in taken, f"{spec.id}: {key} is also {taken.get(key)}"
 
 
 LIFELINE_SCRIPT = """

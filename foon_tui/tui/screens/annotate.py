@@ -36,13 +36,15 @@ from textual.widgets import Static
 
 from ...annotate.completions import Completions
 from ...annotate.document import ConflictError, Document, ReadOnlyError, conflict_copy_path
-from ...annotate.editing import FULL_CHECK_LIMIT
+from ...annotate.editing import FULL_CHECK_LIMIT, UnitDraft, chain_draft, unit_times
 from ...annotate.journal import Journal, draft_from_json, draft_to_json
 from ...annotate.session import SaveReport, Session
 from ...annotate.state import StateStore, initial_file
 from ...annotate.trust import PlayerLaunch
 from ...annotate.workspace import Workspace
 from ...errors import os_reason
+from ...video.marking import MarkRefused
+from ...video.segment import Span, SpanChange
 from ..keymap import VIDEO, WORK, bindings
 from ..messages import (
     AllSaved,
@@ -72,7 +74,7 @@ from ..messages import (
     WorkspaceChanged,
 )
 from ..widgets.editor.completion import SuggestionList
-from ..widgets.editor.unit_editor import UnitEditor, update_if_changed
+from ..widgets.editor.unit_editor import UnitEditor, default_draft, update_if_changed
 from ..widgets.footer import QuietFooter
 from ..widgets.search.pane import SearchPane
 from ..widgets.subgraph.unit_list import SubgraphPane
@@ -133,6 +135,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self._narrow = False
         self._watch_stop: threading.Event | None = None
         self._jump = None  # a search step's unit to show once its file is open
+        # Per file, while segmenting: unit index -> [start, end] not yet in the file.
+        self.segments: dict[str, dict[int, list[str]]] = {}
+        self._to_fill: dict[str, list[list[str]]] = {}  # new units to fill in, in order
+        self._filling: str | None = None  # the file whose segmented units are being filled
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -157,7 +163,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
 
     def _video(self) -> VideoPane:
         ws = self.workspace
-        target = EditorTarget(lambda: self.editor, lambda: self.doc)
+        target = EditorTarget(lambda: self.editor, lambda: self.doc, host=self)
         return VideoPane(ws.config.video, root=ws.root, video_dirs=ws.video_dirs(),
                          log_dirs=ws.log_dirs(), target=target, headless=self.video_headless,
                          memory=self.state_store,
@@ -475,7 +481,128 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         return True
 
     def action_apply_unit(self) -> None:
-        self.apply_draft()
+        if self.apply_draft() and self.doc is not None and self._filling == self.doc.display:
+            self._fill_next_segment()  # the next unit segmentation made
+
+    # --- segmentation and VIA's a: the video pane's SegmentHost ----------------------
+    # While segmenting, a span that is not complete yet (a start whose end is still to be
+    # marked) waits in self.segments, by unit index; a complete one is written into the
+    # file at once (checked, undoable). Indices past the file's units are new units,
+    # filled in one by one after video mode (self._to_fill).
+    def unit_spans(self) -> list[Span]:
+        """(start, end) of the open file's units (the edited one as in the editor, the
+        ones being segmented as marked so far), then of the new units segmentation made."""
+        doc = self.doc
+        assert doc is not None
+        spans = [unit_times(u) for u in doc.units]
+        ed = self.editor
+        if ed.index is not None and ed.index < len(spans):
+            spans[ed.index] = ed.times()
+        waiting = self.segments.get(doc.display, {})
+        for i in sorted(waiting):
+            if i < len(spans):
+                spans[i] = (waiting[i][0], waiting[i][1])
+            else:
+                spans.append((waiting[i][0], waiting[i][1]))
+        return spans
+
+    def segment_from(self) -> int:
+        ed = self.editor
+        if ed.index is not None:
+            return ed.index
+        if ed.dirty and not ed.draft.blank:
+            raise MarkRefused("apply the new unit first (ctrl+r): segmentation marks the "
+                              "file's units one after another")
+        return len(self.doc.units) if self.doc is not None else 0
+
+    def _draft_after(self, at: int, start: str, end: str = "") -> UnitDraft:
+        """A new unit at ``at`` with these times, chained from the unit before it."""
+        doc = self.doc
+        prev = doc.units[at - 1] if doc is not None and 0 < at <= len(doc.units) else None
+        draft = chain_draft(prev) if prev is not None else default_draft()
+        draft.start, draft.end = start, end
+        return draft
+
+    def add_unit_at(self, at: int, start: str) -> None:
+        if self.editor.dirty and not self._leave_draft():
+            raise MarkRefused("the unit being edited could not be applied: fix it, or "
+                              "revert it (alt+r), then add the unit")
+        at = min(at, len(self.doc.units))
+        self.editor.new_unit(at, self._draft_after(at, start))
+        self.update_title()
+
+    def apply_segment(self, changes: list[SpanChange]) -> None:
+        """Write one boundary's changes: into the edited unit's draft when it has edits,
+        else into the file once a unit's span is complete (checked as the editor checks
+        it), or keep them for the new units to fill in."""
+        doc, ed = self.doc, self.editor
+        assert doc is not None
+        n = len(doc.units)
+        waiting = self.segments.setdefault(doc.display, {})
+        touched: set[int] = set()
+        for c in changes:
+            if c.unit == ed.index and ed.dirty:
+                ed.set_time(c.which, c.text)
+                continue
+            if c.unit not in waiting:
+                waiting[c.unit] = list(unit_times(doc.units[c.unit])) if c.unit < n else ["", ""]
+            waiting[c.unit][0 if c.which == "start" else 1] = c.text
+            touched.add(c.unit)
+        try:
+            for i in sorted(touched):
+                start, end = waiting[i]
+                if i >= n or not (start and end):
+                    continue  # a new unit, or a span still open
+                check = self.session.set_times(doc, i, start, end)
+                if check.errors:
+                    raise MarkRefused(f"unit {i + 1}: {check.errors[0].message}")
+                del waiting[i]
+                if i == ed.index:
+                    ed.load_unit(i)
+        finally:
+            if not waiting:
+                del self.segments[doc.display]
+            self.refresh_units()
+            self._journal(durable=True)
+
+    @on(VideoPane.ModeChanged)
+    def _video_mode_changed(self, event: VideoPane.ModeChanged) -> None:
+        """Out of video mode: the units segmentation made are filled in, one by one."""
+        doc = self.doc
+        if event.on or doc is None or doc.display not in self.segments:
+            return
+        waiting = self.segments.pop(doc.display)
+        n = len(doc.units)
+        # As in ELAN, the last boundary only ends a segment: a start with no end is dropped.
+        fill = [waiting[i] for i in sorted(waiting) if i >= n and waiting[i][1]]
+        open_ = [f"unit {i + 1} start {waiting[i][0]}" for i in sorted(waiting)
+                 if not waiting[i][1]]
+        if open_:
+            notify_text(self, f"Not kept, no end was marked: {', '.join(open_)}", timeout=6)
+        if fill:
+            self._to_fill[doc.display] = fill
+            notify_text(self, f"{len(fill)} new unit(s) from segmentation: fill each in, "
+                        "ctrl+r applies it and opens the next", timeout=6)
+            self._fill_next_segment()
+
+    def _fill_next_segment(self) -> None:
+        doc = self.doc
+        pending = self._to_fill.get(doc.display) if doc is not None else None
+        if not pending:
+            self._filling = None
+            return
+        if self.editor.dirty and not self._leave_draft():
+            return
+        start, end = pending.pop(0)
+        if not pending:
+            del self._to_fill[doc.display]
+        self._filling = doc.display
+        at = len(doc.units)
+        draft = self._draft_after(at, start, end)
+        first = ("motion", "label") if draft.inputs and draft.inputs[0].label else \
+            ("in", 0, None, "label")
+        self.editor.new_unit(at, draft, focus=first)
+        self.update_title()
 
     def _leave_draft(self) -> bool:
         """Before the editor moves on: apply a changed draft; False if it cannot be."""

@@ -145,7 +145,7 @@ def _expand(line: str, stop: int = 4) -> str:
     return out
 
 
-def _default_draft() -> UnitDraft:
+def default_draft() -> UnitDraft:
     return UnitDraft(inputs=[ObjectDraft(states=[StateDraft()])], outputs=[
         ObjectDraft(states=[StateDraft()])])
 
@@ -198,7 +198,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         self.source = source  # the universal FOON's words, for the fields
         self.session = None
         self.doc = None
-        self.draft: UnitDraft = _default_draft()
+        self.draft: UnitDraft = default_draft()
         self.index: int | None = None  # the unit being edited; None for a new one
         self.insert_at: int | None = None  # where a new unit goes
         self.check: DraftCheck | None = None
@@ -254,7 +254,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         self.session, self.doc = session, doc
         if doc is None:
             self.index = self.insert_at = None
-            self.draft = _default_draft()
+            self.draft = default_draft()
             return self._rebuild()
         if doc.units:
             return self.load_unit(0 if self.index is None else min(self.index,
@@ -273,7 +273,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         n = len(self.doc.units) if self.doc is not None else 0
         self.index = None
         self.insert_at = n if insert_at is None else max(0, min(insert_at, n))
-        self.draft = draft or _default_draft()
+        self.draft = draft or default_draft()
         self._baseline = [] if draft is not None else None
         if draft is None:
             self._set_baseline()

@@ -21,10 +21,11 @@ from pathlib import Path
 from typing import Any, Literal, Protocol
 
 from rich.text import Text
-from textual import on
+from textual import events, on
 from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.css.query import NoMatches
+from textual.message import Message
 from textual.widget import Widget
 from textual.widgets import Static
 
@@ -42,8 +43,18 @@ from ....video.controller import (
     list_videos,
 )
 from ....video.locate import VideoChoice, resolve_video
-from ....video.marking import MarkRefused, check_span, check_start, make_mark, mark_seconds
+from ....video.marking import (
+    MarkRefused,
+    check_end,
+    check_span,
+    check_start,
+    make_mark,
+    mark_seconds,
+)
+from ....video.segment import Segmentation, Span, SpanChange, add_at_playhead
+from ....video.shuttle import ShuttleState
 from ....video.timelog import TimelogError, append_mark, marks_path_for
+from ...keymap import VIDEO_MODE, bindings
 from ...messages import PickFile, TogglePane
 from .timelog_view import TimelogView
 
@@ -73,6 +84,27 @@ class MarkTarget(Protocol):
 
     def describe(self) -> str:
         """How the marks log names the unit, e.g. ``unit 3 (pour)``."""
+        ...
+
+    def unit_number(self) -> int | None:
+        """The 1-based unit the marks go to (None: a new unit), for the marks log."""
+        ...
+
+    def spans(self) -> list[Span]:
+        """(start, end) of every unit of the file, then of the new units segmentation
+        made that are not filled in yet."""
+        ...
+
+    def current(self) -> int:
+        """The 0-based unit segmentation starts from (the one being edited)."""
+        ...
+
+    def add_unit(self, at: int, start: str) -> None:
+        """A new unit at ``at`` whose motion starts at ``start`` (VIA's ``a``)."""
+        ...
+
+    def apply_segment(self, changes: Sequence[SpanChange]) -> None:
+        """Write one segmentation boundary's changes into the units."""
         ...
 
 
@@ -116,6 +148,40 @@ class Timeline(Widget):
         return Text.assemble(*cells)
 
 
+class VideoStatus(Static):
+    """The clock line; while video mode is on it has the focus and the mode's plain keys
+    (:data:`foon_tui.tui.keymap.VIDEO_MODE`), so they never reach a text field."""
+
+    BINDINGS = bindings(VIDEO_MODE)
+    can_focus = False
+
+    class Command(Message):
+        """A video-mode key: run ``video(name, *args)`` on the pane."""
+
+        def __init__(self, name: str, args: tuple[Any, ...]) -> None:
+            super().__init__()
+            self.name, self.args = name, args
+
+    class Leave(Message):
+        """Video mode is over (Esc, or the focus went elsewhere)."""
+
+        def __init__(self, restore_focus: bool) -> None:
+            super().__init__()
+            self.restore_focus = restore_focus
+
+    def action_video(self, command: str, *args: Any) -> None:
+        self.post_message(self.Command(command, args))
+
+    def action_leave_mode(self) -> None:
+        self.post_message(self.Leave(restore_focus=True))
+
+    def on_blur(self, event: events.Blur) -> None:
+        # A dialog on top keeps the mode (the screen still has us focused); a click or
+        # a pane key that moved the focus on this screen ends it.
+        if self.can_focus and self.screen.focused is not self:
+            self.post_message(self.Leave(restore_focus=False))
+
+
 _STATUS_STYLE = {
     "connected": ("●", "green"),
     "starting": ("◌", "yellow"),
@@ -137,11 +203,17 @@ reaction offset from `foon.toml`), in the file's own time syntax.
 **alt+k** plays or pauses, **alt+j/l** seek 1 s, **alt+shift+j/l** 5 s,
 **alt+y** / **alt+u** step a frame back / forward, **alt+z/c** slower/faster,
 **alt+g** goes to the unit's start, **alt+a** loops the unit's span.
+
+**Video mode** (**f12** or **ctrl+l**; **Esc** leaves): plain keys. **space**/**k**
+play/pause, **j**/**l** back/forward (again: faster), **,**/**.** a frame, **[**/**]**
+mark start/end, **+**/**-** speed, **a** a new unit at the playhead, **s**/**e** go to
+the unit's start/end, **Enter** a segmentation boundary (ends this unit, starts the next).
 """
 
     DEFAULT_CSS = """
     VideoPane { height: auto; }
     VideoPane > #video-status { height: 1; padding: 0 1; }
+    VideoPane > #video-status:focus { background: $accent 40%; }
     VideoPane > #video-message { height: auto; max-height: 4; padding: 0 1; }
     VideoPane > #video-timeline { margin: 0 1; }
     VideoPane > #video-log-title { height: 1; padding: 0 1; background: $boost; }
@@ -191,9 +263,13 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         self._log_info = ""
         self._tasks: set[asyncio.Task[Any]] = set()
         self._closing = False
+        self.mode = False  # video mode: the plain keys drive the player
+        self._return_focus: Widget | None = None
+        self._segment_at: int | None = None  # segmentation's current unit, once begun
+        self._shuttle = ShuttleState()
 
     def compose(self) -> ComposeResult:
-        yield Static("", id="video-status")
+        yield VideoStatus("", id="video-status")
         yield Static("", id="video-message")
         yield Timeline(id="video-timeline")
         yield Static("", id="video-log-title")
@@ -243,6 +319,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         ``start``: seek there once it is loaded (a search step's unit)."""
         self._seek_to = start
         self.subgraph = subgraph.resolve() if subgraph is not None else None
+        self._segment_at = None  # another file: segmentation starts over
         chosen = self._chosen_video.get(self.subgraph)
         if chosen is None and self.memory is not None and self.subgraph is not None:
             chosen = self.memory.chosen_video(self._rel(self.subgraph))
@@ -348,9 +425,15 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     def _render_status(self) -> None:
         state = self.state
         line = Text(no_wrap=True, overflow="ellipsis")
+        if self.mode:
+            line.append(" VIDEO MODE ", style="bold reverse")
+            if self._segment_at is not None:
+                line.append(f" segmenting unit {self._segment_at + 1}", style="bold yellow")
+            line.append(" ")
         # Words, not ⏸/▶: emoji-capable symbols are two cells wide in some terminals.
         if state.paused is False:
-            line.append("playing ", style="bold green")
+            backward = self._shuttle.direction < 0
+            line.append("playing back " if backward else "playing ", style="bold green")
         else:
             line.append("paused  ", style="dim")
         line.append(clock(state.time_pos), style="bold")
@@ -367,7 +450,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         offset = self.settings.reaction_offset_ms
         if offset:
             line.append(f"  offset {offset} ms", style="dim")
-        self.query_one("#video-status", Static).update(line)
+        self.query_one(VideoStatus).update(line)
         message = self.query_one("#video-message", Static)
         problem = state.status in ("not-installed", "error", "exited", "reconnecting", "starting")
         message.display = problem
@@ -440,9 +523,65 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         while self._tasks:
             await asyncio.gather(*list(self._tasks), return_exceptions=True)
 
+    # video mode
+    @property
+    def status_line(self) -> VideoStatus:
+        return self.query_one(VideoStatus)
+
+    def _do_enter_mode(self) -> None:
+        status = self.status_line
+        if self.mode and self.screen.focused is status:
+            return
+        self._return_focus = self.screen.focused
+        self.mode = True
+        self._segment_at = None
+        status.can_focus = True
+        self.display = True
+        if self.parent is not None and not self.parent.display:
+            self.post_message(TogglePane("video", focus=status))  # shown, then focused
+        else:
+            self.screen.set_focus(status)
+        self._render_status()
+        self.post_message(self.ModeChanged(True))
+
+    @on(VideoStatus.Leave)
+    def _leave(self, event: VideoStatus.Leave) -> None:
+        event.stop()
+        if not self.mode:
+            return
+        self.mode = False
+        self._segment_at = None
+        status = self.status_line
+        status.can_focus = False
+        back, self._return_focus = self._return_focus, None
+        if event.restore_focus:
+            if back is not None and back.is_attached and back.focusable and back is not status:
+                self.screen.set_focus(back)
+            else:
+                self.screen.set_focus(None)
+                self.screen.focus_next()
+        self._render_status()
+        self.post_message(self.ModeChanged(False))
+
+    class ModeChanged(Message):
+        """Video mode went on or off (the screen fills in segmented units after it)."""
+
+        def __init__(self, on: bool) -> None:
+            super().__init__()
+            self.on = on
+
+    @on(VideoStatus.Command)
+    def _mode_command(self, event: VideoStatus.Command) -> None:
+        event.stop()
+        self.command(event.name, *event.args)
+
     # transport
     async def _do_toggle_pause(self) -> None:
         await self.controller.toggle_pause()
+
+    async def _do_shuttle(self, key: str) -> None:
+        self._shuttle = await self.controller.shuttle(key)  # type: ignore[arg-type]
+        self._render_status()
 
     async def _do_seek(self, seconds: float) -> None:
         await self.controller.seek(float(seconds))
@@ -473,6 +612,47 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         start, _end = target.times()
         await self.controller.seek_to(check_start(start, target.time_reading()))
 
+    async def _do_goto_end(self) -> None:
+        target = self._need_target()
+        _start, end = target.times()
+        await self.controller.seek_to(check_end(end, target.time_reading()))
+
+    def _need_video(self) -> None:
+        # Refused while the open file has no video: the mark would go to the wrong file.
+        if self.video is None and self.choice is not None and not self.choice.found:
+            raise MarkRefused(self.choice.reason)
+
+    async def _do_add_unit(self) -> None:
+        """VIA's ``a``: a new unit starting at the playhead, in time order."""
+        target = self._need_target()
+        self._need_video()
+        playhead = await self.controller.mark_playhead()
+        editing = target.unit_number()
+        at, text = add_at_playhead(target.spans(), playhead,
+                                   editing - 1 if editing is not None else None,
+                                   fmt=target.time_format(), reading=target.time_reading(),
+                                   offset_ms=self.settings.reaction_offset_ms)
+        target.add_unit(at, text)
+        self.notify(f"New unit {at + 1} starts at {text}", timeout=3, markup=False)
+
+    async def _do_segment(self) -> None:
+        """ELAN's segmentation: one boundary at the playhead (see video/segment.py)."""
+        target = self._need_target()
+        self._need_video()
+        playhead = await self.controller.mark_playhead()
+        current = self._segment_at if self._segment_at is not None else target.current()
+        seg = Segmentation(target.spans(), min(current, len(target.spans())),
+                           fmt=target.time_format(), reading=target.time_reading(),
+                           offset_ms=self.settings.reaction_offset_ms)
+        boundary = seg.boundary(playhead)
+        target.apply_segment(boundary.changes)
+        self._segment_at = boundary.current
+        self._render_status()
+        self.notify(f"Boundary {boundary.text}: {boundary.describe()}", timeout=3, markup=False)
+        await self._log_mark(boundary.seconds, f"boundary {boundary.describe()}",
+                             file=self._rel(self.subgraph) if self.subgraph else None,
+                             unit=boundary.current + 1)
+
     async def _do_play_unit(self) -> None:
         target = self._need_target()
         a, b = check_span(*target.times(), target.time_reading())
@@ -496,9 +676,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
     async def mark(self, which: Literal["start", "end"]) -> str:
         """Set the target's start or end from the playhead; returns the text written."""
         target = self._need_target()
-        # Refused while the open file has no video: the mark would go to the wrong file.
-        if self.video is None and self.choice is not None and not self.choice.found:
-            raise MarkRefused(self.choice.reason)
+        self._need_video()
         playhead = await self.controller.mark_playhead()
         start, end = target.times()
         offset = self.settings.reaction_offset_ms
@@ -508,7 +686,7 @@ reaction offset from `foon.toml`), in the file's own time syntax.
         if mark.end is not None:  # a start after the old end: the end follows it
             target.set_time("end", mark.end)
         self.notify(f"Marked {mark.describe(offset)}", timeout=3, markup=False)
-        unit = getattr(target, "unit_number", lambda: None)()
+        unit = target.unit_number()
         await self._log_mark(mark_seconds(playhead, offset),
                              f"{target.describe()} {which} {mark.text}",
                              file=self._rel(self.subgraph) if self.subgraph else None, unit=unit)

@@ -3,18 +3,33 @@
 The unit being edited is the one marked; its start and end are set through
 :meth:`UnitEditor.set_time`, exactly as if typed, so the editor validates them
 and the next apply or save writes them into the file in its own syntax.
+Segmentation and VIA's "add a unit" touch other units of the file too; the screen
+(a :class:`SegmentHost`) does those.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Literal
+from collections.abc import Callable, Sequence
+from typing import Literal, Protocol
 
 from ....annotate.document import Document
 from ....annotate.timesyntax import time_format, time_reading
 from ....times import Reading, TimeFormat
 from ....video.marking import MarkRefused
+from ....video.segment import Span, SpanChange
 from ..editor.unit_editor import UnitEditor
+
+
+class SegmentHost(Protocol):
+    """The screen: the open file's units, and the new units segmentation made."""
+
+    def unit_spans(self) -> list[Span]: ...
+
+    def segment_from(self) -> int: ...
+
+    def add_unit_at(self, at: int, start: str) -> None: ...
+
+    def apply_segment(self, changes: Sequence[SpanChange]) -> None: ...
 
 
 class EditorTarget:
@@ -25,9 +40,10 @@ class EditorTarget:
     """
 
     def __init__(self, editor: Callable[[], UnitEditor],
-                 doc: Callable[[], Document | None]) -> None:
+                 doc: Callable[[], Document | None], host: SegmentHost | None = None) -> None:
         self._editor = editor
         self._doc_now = doc
+        self._host = host
 
     def _doc(self) -> Document:
         doc = self._doc_now()
@@ -35,10 +51,7 @@ class EditorTarget:
             raise MarkRefused("no file open: ctrl+o opens one, ctrl+t creates one")
         return doc
 
-    def times(self) -> tuple[str, str]:
-        return self._editor().times()
-
-    def set_time(self, which: Literal["start", "end"], text: str) -> None:
+    def _writable(self) -> Document:
         doc = self._doc()
         if doc.read_only:
             raise MarkRefused(f"{doc.display} is read-only: {doc.read_only_reason}")
@@ -46,6 +59,19 @@ class EditorTarget:
             raise MarkRefused(
                 f"{doc.display} is in the unindexed dialect, which has no motion times"
             )
+        return doc
+
+    def _segments(self) -> SegmentHost:
+        self._writable()
+        if self._host is None:
+            raise MarkRefused("segmentation needs the annotator screen")
+        return self._host
+
+    def times(self) -> tuple[str, str]:
+        return self._editor().times()
+
+    def set_time(self, which: Literal["start", "end"], text: str) -> None:
+        self._writable()
         self._editor().set_time(which, text)
 
     def time_format(self) -> TimeFormat:
@@ -66,3 +92,15 @@ class EditorTarget:
         motion = editor.draft.motion.strip()
         unit = f"unit {editor.index + 1}" if editor.index is not None else "new unit"
         return f"{name} {unit}" + (f" ({motion})" if motion else "")
+
+    def spans(self) -> list[Span]:
+        return self._segments().unit_spans()
+
+    def current(self) -> int:
+        return self._segments().segment_from()
+
+    def add_unit(self, at: int, start: str) -> None:
+        self._segments().add_unit_at(at, start)
+
+    def apply_segment(self, changes: Sequence[SpanChange]) -> None:
+        self._segments().apply_segment(changes)
