@@ -163,6 +163,16 @@ class ChangedOnDisk(DocumentMessage):
 
 
 @dataclass(eq=False)
+class ConflictReady(DocumentMessage):
+    """The diff and three-way merge for a save that found the file changed on disk
+    (``merge``: a MergeResult, or None with ``problem`` saying why there is none)."""
+
+    diff: str
+    merge: Any
+    problem: str = ""
+
+
+@dataclass(eq=False)
 class Reloaded(DocumentMessage):
     """The file was read again from disk; ``note`` is what to tell the user, ``error``
     why it could not be (a keep-both copy that was not written)."""

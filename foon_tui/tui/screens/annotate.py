@@ -49,6 +49,7 @@ from ..keymap import VIDEO, WORK, bindings
 from ..messages import (
     AllSaved,
     ChangedOnDisk,
+    ConflictReady,
     DeleteUnit,
     DirtyChanged,
     DraftChanged,
@@ -82,7 +83,7 @@ from ..widgets.universal.pane import UniversalPane
 from ..widgets.video.actions import VideoActions
 from ..widgets.video.pane import VideoPane
 from ..widgets.video.target import EditorTarget
-from .dialogs import conflict_dialog
+from .conflict import conflict_dialog
 from .files import NEW, NewFileScreen, file_picker, media_picker, subgraph_lister
 from .handon import HandOnActions
 
@@ -777,17 +778,53 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.update_title()
 
     def _ask_conflict(self, doc: Document) -> None:
-        copy = conflict_copy_path(doc.path, conflict_stamp())
-        self.app.push_screen(conflict_dialog(doc.display, self.session.display(copy)),
-                             partial(self._resolve_conflict, doc, copy))
+        self._conflict_worker(doc)  # the diff and the merge read the disk: not here
 
-    def _resolve_conflict(self, doc: Document, copy: Path, answer: str | None) -> None:
-        if answer == "overwrite":
+    @work(thread=True, exclusive=True, group="conflict")
+    def _conflict_worker(self, doc: Document) -> None:
+        from ...annotate.conflicts import ConflictError, diff_text, read_disk, three_way
+
+        try:
+            merge = three_way(doc)
+            self.post_message(ConflictReady(doc, diff_text(merge.disk, doc.text(),
+                                                           doc.display), merge))
+        except ConflictError as exc:  # the disk version is unreadable or not text
+            try:
+                diff = diff_text(read_disk(doc), doc.text(), doc.display)
+            except ConflictError:
+                diff = ""
+            self.post_message(ConflictReady(doc, diff, None, str(exc)))
+
+    @on(ConflictReady)
+    def _conflict_ready(self, event: ConflictReady) -> None:
+        doc = event.doc
+        copy = conflict_copy_path(doc.path, conflict_stamp())
+        self.app.push_screen(conflict_dialog(doc.display, self.session.display(copy),
+                                             event.diff, event.merge, event.problem),
+                             partial(self._resolve_conflict, doc, copy, event.merge))
+
+    def _resolve_conflict(self, doc: Document, copy: Path, merge, answer: str | None) -> None:
+        if answer == "merge" and merge is not None:
+            self._merge_worker(doc, merge)
+        elif answer == "overwrite":
             self._start_save([doc], force=True)
         elif answer == "keep-both":
             self._keep_both_worker(doc, copy)
         elif answer == "reload":
             self._reload_worker(doc, f"{doc.display} reloaded from disk")
+
+    @work(thread=True, exclusive=True, group="reload")
+    def _merge_worker(self, doc: Document, merge) -> None:
+        from ...annotate.conflicts import ConflictError, adopt_merge
+
+        try:  # refused (nothing changed) when the disk moved on again since the dialog
+            adopt_merge(doc, merge)
+        except (ConflictError, OSError) as exc:
+            self.post_message(Reloaded(doc, error=f"not merged: {exc}; your edits are "
+                                                  "kept, save again to see the new diff"))
+            return
+        self.post_message(Reloaded(doc, f"Merged the changes on disk into {doc.display}; "
+                                        "ctrl+s saves, ctrl+z undoes the merge"))
 
     @work(thread=True, exclusive=True, group="reload")
     def _keep_both_worker(self, doc: Document, copy: Path) -> None:
@@ -825,6 +862,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         if doc is self.doc:
             self.editor.bind(self.session, doc)
             self.refresh_units()
+            if doc.dirty:  # a merge: edits not saved yet
+                self._journal(durable=True)
         self._refresh_universal()
         if event.note:
             notify_text(self, event.note, timeout=8)

@@ -1,4 +1,5 @@
-"""Questions the app must ask: a file changed on disk, restore the journal, quit."""
+"""Questions the app must ask: restore the journal, quit (a file changed on disk:
+:mod:`.conflict`)."""
 
 from __future__ import annotations
 
@@ -43,25 +44,6 @@ class Choice(ModalScreen[str]):
 
     def action_choose(self, answer: str) -> None:
         self.dismiss(answer)
-
-
-def conflict_dialog(display: str, copy_name: str) -> Choice:
-    body = Text()
-    body.append(f"{display} changed on disk after it was opened ")
-    body.append("(another annotator, a git pull…). ")
-    body.append("Nothing has been written.\n\n")
-    body.append("Keep both", style="bold")
-    body.append(f": save your version as {copy_name} and reload theirs.\n")
-    body.append("Reload", style="bold")
-    body.append(": throw away your edits and read the file again.\n")
-    body.append("Overwrite", style="bold")
-    body.append(": replace their version with yours.")
-    return Choice("File changed on disk", body, [
-        ("keep-both", "Keep both", "primary"),
-        ("reload", "Reload", "warning"),
-        ("overwrite", "Overwrite", "error"),
-        ("cancel", "Cancel", "default"),
-    ], dialog_id="conflict-dialog")
 
 
 def restore_dialog(entries) -> Choice:
