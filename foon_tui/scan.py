@@ -1,14 +1,15 @@
 """The fast reader: whole unit blocks of a well-formed FOON file at a time.
 
-Most files (every universal FOON, most subgraphs) are plain: ``#`` headers, then
-units between ``//`` lines, each unit optionally preceded by ``# Provenance:`` lines.
+Most files (every universal FOON, the FOON-111 subgraphs) are plain: ``#`` headers,
+then units between ``//`` lines (the first ``//`` may be left out, and two may follow
+each other), each unit optionally preceded by ``# Provenance:`` lines or blank lines.
 For those, :func:`scan` splits the text into units and each unit into object blocks
 with ``str.split`` (in C) and looks each block up whole, instead of classifying
 every line in Python. Nodes are still built by the full parser's own methods
 (:class:`foon_tui.parse._Parser`), so they are the same values.
 
-Anything unusual (a lone carriage return, a blank or odd line, a comment inside a unit,
-a second motion, any diagnostic at all) makes :func:`scan` return None, and the
+Anything unusual (a lone carriage return or mixed line endings, a blank or odd line
+inside a unit, a comment inside a unit, a second motion, any diagnostic at all) makes :func:`scan` return None, and the
 caller runs the full parser, which has the exact diagnostics. So the fast path
 never has to know a diagnostic: it only ever reads files that have none.
 """
@@ -44,8 +45,9 @@ def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | 
     """The parse of a plain file, the same as the full parser's; None when not plain."""
     plain = text
     if "\r" in text:
-        if text.count("\r") != text.count("\r\n"):
-            return None  # a lone carriage return
+        crlf = text.count("\r\n")
+        if crlf != text.count("\r") or crlf != text.count("\n"):
+            return None  # a lone carriage return, or mixed endings (each line keeps its \r)
         plain = text.replace("\r\n", "\n")  # the lines the full parser reads
     if not plain.endswith("\n//\n"):
         return None
@@ -62,63 +64,73 @@ def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | 
 
 
 def _scan(p: _Parser, text: str) -> None:
-    lines = p.lines
-    ln = 0  # 0-based index of the line being read
-    # The header: '#' lines, then the first '//'.
-    while ln < len(lines) and lines[ln][:1] == "#":
-        p._comment_line(ln + 1, lines[ln])
-        ln += 1
-    if ln >= len(lines) or lines[ln] != "//":
+    # Every line is "\n" + its text here, so "\n//" starts each '//' line: the pieces
+    # between them are "" (two '//' in a row, or one first) or "\n" + the lines between.
+    # The text ends in "\n//\n", so the last piece is the empty rest after the last '//'.
+    pieces = ("\n" + text[:-1]).split("\n//")
+    if pieces[-1]:
         raise _Unusual
-    p.layout.append("//")
-    offset = sum(len(x) + 1 for x in lines[: ln + 1])
-    ln += 1  # lines[ln] is now the first line of the first unit
-    chunks = text[offset:-4].split("\n//\n")  # the text ends in "\n//\n"
-    units, spans, layout = p.units, p.unit_spans, p.layout
-    for chunk in chunks:
-        while chunk[:1] == "#":  # '# Provenance:' (or other comment) lines before the unit
-            nl = chunk.find("\n")
-            if nl < 0:
-                raise _Unusual
-            p._comment_line(ln + 1, chunk[:nl])
-            chunk = chunk[nl + 1:]
-            ln += 1
-        kind = chunk[:1]
-        if kind != "O" and kind != "M":
-            raise _Unusual  # a blank line, '//' twice, a state first, junk
-        start = ln + 1
-        n_lines = chunk.count("\n") + 1
-        if p.dialect is None:
-            head = chunk.split("\t", 1)[0]
-            p.dialect = "indexed" if len(head) > 1 else "unindexed"
-        # Split at the motion line: there is at most one.
-        body = "\n" + chunk
-        at = body.find("\nM")
-        if at >= 0:
-            if body.find("\nM", at + 2) >= 0:
-                raise _Unusual
-            eol = body.find("\n", at + 1)
-            motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
-            if not _node_head(motion_raw, "M"):
-                raise _Unusual
-            p.motion = None
-            p._motion_line(start + body.count("\n", 0, at), motion_raw)
-            if p.diags:
-                raise _Unusual
-            inputs = _objects(p, body[:at]) if at else ()
-            outputs = _objects(p, body[eol:]) if eol >= 0 else ()
-            motion = p.motion
-        else:
-            inputs, motion, outputs = _objects(p, body), None, ()
-        prov = tuple(p.pending_prov) or (Provenance(file=p.path, line=start, source=p.source),)
-        p.pending_prov = []
-        units.append(FunctionalUnit(inputs=inputs, motion=motion, outputs=outputs,
-                                    provenance=prov))
-        ln += n_lines
-        spans.append((start, ln))
-        layout.append("U")
+    ln = 0  # 0-based index of the line being read
+    layout = p.layout
+    for piece in pieces[:-1]:
+        if piece:
+            if piece[0] != "\n":
+                raise _Unusual  # a line starting with '//' that is not '//'
+            ln = _between(p, piece[1:], ln)
         layout.append("//")
         ln += 1  # the '//' line
+
+
+def _between(p: _Parser, chunk: str, ln: int) -> int:
+    """The lines between two '//' lines: comments and blank lines, then at most one unit."""
+    while True:  # '# Provenance:' (or other comment) lines and blank lines before the unit
+        nl = chunk.find("\n")
+        line = chunk if nl < 0 else chunk[:nl]
+        first = line[:1]
+        if first == "#":
+            p._comment_line(ln + 1, line)
+        elif not line:
+            p.layout.append(line)  # a blank line outside a unit is kept where it is
+        else:
+            break
+        ln += 1
+        if nl < 0:
+            return ln  # no unit here
+        chunk = chunk[nl + 1:]
+    if first != "O" and first != "M":
+        raise _Unusual  # a state first, an indented line, junk
+    start = ln + 1
+    n_lines = chunk.count("\n") + 1
+    if p.dialect is None:
+        head = chunk.split("\t", 1)[0]
+        p.dialect = "indexed" if len(head) > 1 else "unindexed"
+    # Split at the motion line: there is at most one.
+    body = "\n" + chunk
+    at = body.find("\nM")
+    if at >= 0:
+        if body.find("\nM", at + 2) >= 0:
+            raise _Unusual
+        eol = body.find("\n", at + 1)
+        motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
+        if not _node_head(motion_raw, "M"):
+            raise _Unusual
+        p.motion = None
+        p._motion_line(start + body.count("\n", 0, at), motion_raw)
+        if p.diags:
+            raise _Unusual
+        inputs = _objects(p, body[:at]) if at else ()
+        outputs = _objects(p, body[eol:]) if eol >= 0 else ()
+        motion = p.motion
+    else:
+        inputs, motion, outputs = _objects(p, body), None, ()
+    prov = tuple(p.pending_prov) or (Provenance(file=p.path, line=start, source=p.source),)
+    p.pending_prov = []
+    p.units.append(FunctionalUnit(inputs=inputs, motion=motion, outputs=outputs,
+                                  provenance=prov))
+    ln += n_lines
+    p.unit_spans.append((start, ln))
+    p.layout.append("U")
+    return ln
 
 
 def _objects(p: _Parser, text: str) -> tuple[ObjectNode, ...]:

@@ -55,6 +55,28 @@ def test_plain_files_of_both_dialects_take_the_fast_path():
         assert _check(text) is not None
 
 
+def test_files_without_a_first_rule_or_with_empty_units_take_the_fast_path():
+    for text in [
+        "O\tegg\nM\tcrack\n//\n",  # no '//' before the first unit (most of FOON-111)
+        "# Source:\tv\nO1\tegg\t1\nM2\tcrack\t0:01\t0:04\n//\n",
+        "//\n//\nO\tegg\nM\tcrack\n//\n//\n//\nO\tegg\nM\tboil\n//\n//\n",  # empty units
+        "//\nO\tegg\nM\tcrack\n//\n\n\n# note\n\nO\tegg\nM\tboil\n//\n\n//\n",  # blank lines
+        "# a\n//\n# Provenance: x.txt:3\n//\nO\tegg\nM\tcrack\n//\n",  # provenance carried on
+        "# only a header\n//\n",
+        "O\tegg\r\nM\tcrack\r\n//\r\n//\r\n",
+    ]:
+        fast = _check(text)
+        assert fast is not None, text
+
+
+def test_every_clean_foon111_file_takes_the_fast_path(foon111):
+    files, _ = expand_paths([foon111])
+    for path in files:
+        text = path.read_bytes().decode("utf-8", errors="replace").removeprefix("\ufeff")
+        if not _full(text).diagnostics:
+            assert _check(text) is not None, path
+
+
 def test_merged_output_with_provenance_lines_takes_the_fast_path(foon111):
     files, _ = expand_paths([foon111])
     clean = [f for f in files if parse.read_file(f).ok and not parse.read_file(f).diagnostics]
@@ -83,7 +105,11 @@ def test_unusual_files_go_to_the_full_parser():
         "//\nO\tegg\n# note\nM\tcrack\n//\n",  # a comment inside a unit
         "//\nOx\tegg\nM\tcrack\n//\n",  # bad id: FOON103
         "//\nO1\tegg\nM2\tcrack\t0:01\t0:04\n//\n",  # no motion flag: FOON104
-        "//\nO\tegg\nM\tcrack\n//\n//\n",  # an empty unit
+        "//\nO\tegg\nM\tcrack\n\n//\n",  # a blank line ending a unit
+        "//\nO\tegg\nM\tcrack\n \n//\n",  # a line of spaces between units
+        "//\nO\tegg\nM\tcrack\n// \n",  # '//' with a space
+        "//\nO\tegg\nM\tcrack\n//x\n//\n",  # a line starting with '//'
+        "O\tegg\r\nM\tcrack\n//\r\n",  # mixed line endings: each line keeps its CR
         "//\nO\tegg\nM\tcrack\n",  # no closing //
         "//\nO0\tegg\t0\nMO0\tcrack\nO0\tegg\t0\n//\n",  # bad motion id: FOON103
     ]:
@@ -94,6 +120,30 @@ def test_unusual_files_go_to_the_full_parser():
 @given(subgraphs())
 def test_generated_subgraphs_read_the_same_both_ways(sub):
     assert _check(write_text(sub)) is not None or any(
+        s.related and len(set(s.related)) < len(s.related)  # FOON109: twice in one [..]
+        for u in sub.units for o in (*u.inputs, *u.outputs) for s in o.states)
+
+
+# What may stand between units and still read on the fast path (a '//' after it).
+BETWEEN = st.sampled_from(["//", "", "# note", "# Provenance: a.txt:7", "# Source:\tv"])
+
+
+@FEWER
+@given(subgraphs(), st.booleans(), st.lists(st.tuples(st.integers(0, 10_000), BETWEEN),
+                                            max_size=6))
+def test_layouts_between_units_read_the_same_both_ways(sub, drop_first, extras):
+    """No '//' before the first unit, empty units, blank and comment lines between units."""
+    lines = write_text(sub.model_copy(update={"newline": "\n"})).split("\n")
+    rules = [k for k, line in enumerate(lines) if line == "//"]
+    if drop_first and rules and all(line[:1] == "#" for line in lines[:rules[0]]):
+        del lines[rules[0]]
+        rules = [k for k, line in enumerate(lines) if line == "//"]
+    if rules:  # each just after a '//' line, the last place first so the others stay put
+        for k, extra in sorted(((rules[at % len(rules)] + 1, extra) for at, extra in extras),
+                               reverse=True):
+            lines[k:k] = [extra] if extra == "//" else [extra, "//"]
+    fast = _check("\n".join(lines))
+    assert fast is not None or any(
         s.related and len(set(s.related)) < len(s.related)  # FOON109: twice in one [..]
         for u in sub.units for o in (*u.inputs, *u.outputs) for s in o.states)
 
