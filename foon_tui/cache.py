@@ -5,6 +5,9 @@ diagnostics), keyed by a content hash of every file (with its path, which proven
 names) and the package version, under ``$XDG_CACHE_HOME/foon-tui/`` (default
 ``~/.cache/foon-tui/``). Nodes are stored once each in tables (most objects recur) and
 units refer to them by number, so a hit rebuilds the values without reading a line.
+It also holds what is built on the parse: which units the index keeps, with the copies
+of each, and the search's prepared form (:meth:`PreparedFoon.to_data`), so a hit keys
+no unit and maps no object to its search identity.
 
 It is data, never code (JSON through orjson: no pickle, no marshal), and it is never
 trusted: the first line is a header with the format, version, key and a BLAKE2 digest
@@ -40,9 +43,10 @@ from .model import (
     TimePoint,
     TimeSpan,
 )
-from .parse import ParseResult
+from .parse import ParseResult, decoded, file_lines
+from .shapes import all_of, boolean, opt_bool, opt_float, opt_int, opt_text, rows_below, text, texts
 
-FORMAT = "foon-tui-parse-cache/1"
+FORMAT = "foon-tui-parse-cache/2"
 SUFFIX = ".foon-cache.json"
 
 
@@ -97,19 +101,22 @@ def load_cached(paths: Iterable[str | Path], *, use_cache: bool = True,
         path = cache_dir() / f"{key}{SUFFIX}"
     except RuntimeError:  # no home folder to keep a cache in
         return load(paths)
-    results = _read_entry(path, key, files)
-    if results is None:
-        index, results, missing = load(paths)
-        _write_entry(path, key, results)
+    hit = _read_entry(path, key, files, blobs)
+    if hit is not None:
+        index, results = hit
         return index, results, missing
-    index = UniversalIndex()
-    for r in results:
-        index.extend(r.subgraph.units)
+    index, results, missing = load(paths)
+    from .search.prepared import PreparedFoon
+
+    prepared = PreparedFoon(index)  # what the search builds next, built here to be kept
+    prepared.keep_for(index)
+    _write_entry(path, key, results, blobs, index, prepared)
     return index, results, missing
 
 
 # --- reading --------------------------------------------------------------------------
-def _read_entry(path: Path, key: str, files: list[Path]) -> list[ParseResult] | None:
+def _read_entry(path: Path, key: str, files: list[Path], blobs: list[bytes],
+                ) -> tuple[UniversalIndex, list[ParseResult]] | None:
     try:
         data = path.read_bytes()
     except OSError:
@@ -121,28 +128,44 @@ def _read_entry(path: Path, key: str, files: list[Path]) -> list[ParseResult] | 
                 or header.get("version") != __version__ or header.get("key") != key
                 or header.get("digest") != hashlib.blake2b(body).hexdigest()):
             return None
-        results = _decode(orjson.loads(body))
+        doc = orjson.loads(body)
+        results, objects = _decode(doc, blobs)
+        if [r.path for r in results] != [str(f) for f in files]:
+            return None
+        index = _decode_index(doc["index"], results)
+        from .search.prepared import PreparedFoon
+
+        PreparedFoon.from_data(index, doc["prepared"], objects)  # the search takes it
     except (ValueError, TypeError, KeyError, IndexError, AttributeError):
         return None  # corrupt, truncated or not ours: rebuilt from the files
-    if [r.path for r in results] != [str(f) for f in files]:
-        return None
-    return results
+    return index, results
 
 
-def _decode(doc: dict) -> list[ParseResult]:
+def _decode_index(rows: list, results: list[ParseResult]) -> UniversalIndex:
+    """The index as it was written: its units (each a file's unit) and their copies."""
+    units, copies = [], []
+    for row in rows:
+        unit = results[row[0]].subgraph.units[row[1]]
+        units.append(unit)
+        copies.append(unit.provenance if len(row) == 2 else tuple(
+            Provenance(opt_text(a), opt_int(b), opt_text(c)) for a, b, c in row[2]))
+    return UniversalIndex.of_distinct(units, copies)
+
+
+def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[ObjectNode]]:
     # The digest already rules out damage; the constructors still check every label, and
     # anything of the wrong shape raises, which makes the entry a miss.
-    states = [State(label, _int(ident), _strs(related), _strs(ingredients), _opt_str(raw))
+    states = [State(label, opt_int(ident), texts(related), texts(ingredients), opt_text(raw))
               for label, ident, related, ingredients, raw in doc["states"]]
-    objects = [ObjectNode(label, _int(ident), _opt_bool(flag), _opt_str(category),
-                          _bool(marked), tuple([states[i] for i in st]), _opt_str(raw))
+    objects = [ObjectNode(label, opt_int(ident), opt_bool(flag), opt_text(category),
+                          boolean(marked), tuple([states[i] for i in st]), opt_text(raw))
                for label, ident, flag, category, marked, st, raw in doc["objects"]]
-    motions = [Motion(label, _int(ident), _bool(composite), tuple(map(_span, spans)),
-                      _form(form), _opt_str(raw))
+    motions = [Motion(label, opt_int(ident), boolean(composite), tuple(map(_span, spans)),
+                      _form(form), opt_text(raw))
                for label, ident, composite, form, raw, spans in doc["motions"]]
     results = []
-    for f in doc["files"]:
-        fpath = _str(f["path"])
+    for f, blob in zip(doc["files"], blobs, strict=True):
+        fpath = text(f["path"])
         provs: dict[tuple, Provenance] = {}
         units = []
         for ins, m, outs, prov in f["units"]:
@@ -150,7 +173,7 @@ def _decode(doc: dict) -> list[ParseResult]:
             for a, b, c in prov:
                 p = provs.get((a, b, c))
                 if p is None:
-                    p = provs[(a, b, c)] = Provenance(_opt_str(a), _int(b), _opt_str(c))
+                    p = provs[(a, b, c)] = Provenance(opt_text(a), opt_int(b), opt_text(c))
                 ps.append(p)
             units.append(FunctionalUnit(
                 tuple([objects[i] for i in ins]), None if m < 0 else motions[m],
@@ -158,65 +181,32 @@ def _decode(doc: dict) -> list[ParseResult]:
         layout = f["layout"]
         sub = Subgraph(
             dialect=f["dialect"],
-            headers=tuple(Header(_str(t), _opt_str(k), _opt_str(v)) for t, k, v in f["headers"]),
+            headers=tuple(Header(text(t), opt_text(k), opt_text(v)) for t, k, v in f["headers"]),
             units=tuple(units),
-            layout=None if layout is None else tuple(_strs(layout)),
+            layout=None if layout is None else all_of(layout, str),
             newline="\r\n" if f["newline"] == "\r\n" else "\n",
-            final_newline=_bool(f["final_newline"]),
-            provenance_comments=_bool(f["provenance_comments"]),
+            final_newline=boolean(f["final_newline"]),
+            provenance_comments=boolean(f["provenance_comments"]),
         )
-        diags = [Diagnostic(path=fpath, line=_int(a), col=_int(b), code=_str(c), message=_str(d))
+        diags = [Diagnostic(path=fpath, line=opt_int(a), col=opt_int(b), code=text(c), message=text(d))
                  for a, b, c, d in f["diagnostics"]]
-        spans = [(_int(a), _int(b)) for a, b in f["spans"]]
+        spans = rows_below(f["spans"], 1 << 62)
         lines = f["text_lines"]
-        if len(spans) != len(units) or type(lines) is not list or not all(
-                type(x) is str for x in lines):
+        if type(lines) is bool:  # the file's own lines (most files), or none
+            lines = file_lines(decoded(blob))[0] if lines else []
+        else:
+            lines = list(all_of(lines, str))
+        if len(spans) != len(units) or not set(map(len, spans)) <= {2}:
             raise ValueError("not a parse of this file")
         results.append(ParseResult(fpath, sub, diags, spans, lines))
-    return results
+    return results, objects
 
 
 def _span(s) -> TimeSpan:
     stext, ssec, sassumed, etext, esec, eassumed, sep = s
-    return TimeSpan(TimePoint(_str(stext), _float(ssec), _bool(sassumed)),
-                    TimePoint(_str(etext), _float(esec), _bool(eassumed)),
+    return TimeSpan(TimePoint(text(stext), opt_float(ssec), boolean(sassumed)),
+                    TimePoint(text(etext), opt_float(esec), boolean(eassumed)),
                     "-" if sep == "-" else ",")
-
-
-def _str(v) -> str:
-    if type(v) is not str:
-        raise TypeError("expected a string")
-    return v
-
-
-def _opt_str(v) -> str | None:
-    return None if v is None else _str(v)
-
-
-def _strs(v) -> tuple[str, ...] | None:
-    return None if v is None else tuple(_str(x) for x in v)
-
-
-def _int(v) -> int | None:
-    if v is not None and type(v) is not int:
-        raise TypeError("expected an integer")
-    return v
-
-
-def _float(v) -> float | None:
-    if v is not None and type(v) not in (int, float):
-        raise TypeError("expected a number")
-    return None if v is None else float(v)
-
-
-def _bool(v) -> bool:
-    if type(v) is not bool:
-        raise TypeError("expected true or false")
-    return v
-
-
-def _opt_bool(v) -> bool | None:
-    return None if v is None else _bool(v)
 
 
 def _form(v) -> str:
@@ -226,7 +216,8 @@ def _form(v) -> str:
 
 
 # --- writing --------------------------------------------------------------------------
-def _encode(results: list[ParseResult]) -> dict:
+def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalIndex,
+            prepared) -> dict:
     states: dict[int, int] = {}
     objects: dict[int, int] = {}
     motions: dict[int, int] = {}
@@ -265,7 +256,7 @@ def _encode(results: list[ParseResult]) -> dict:
         return n
 
     files = []
-    for r in results:
+    for r, blob in zip(results, blobs, strict=True):
         sub = r.subgraph
         files.append({
             "path": r.path,
@@ -279,14 +270,24 @@ def _encode(results: list[ParseResult]) -> dict:
                        [[p.file, p.line, p.source] for p in u.provenance]] for u in sub.units],
             "spans": r.unit_spans,
             "diagnostics": [[d.line, d.col, d.code, d.message] for d in r.diagnostics],
-            "text_lines": r.text_lines,
+            # Most files' lines are read again from their bytes (at hand for the key).
+            "text_lines": (True if r.text_lines and r.text_lines == file_lines(decoded(blob))[0]
+                           else r.text_lines or False),
         })
-    return {"states": st_rows, "objects": ob_rows, "motions": mo_rows, "files": files}
+    where = {id(u): (f, k) for f, r in enumerate(results) for k, u in enumerate(r.subgraph.units)}
+    rows = []
+    for u in index:  # each stored unit is one of the files' units; its copies, when several
+        copies = index.provenance(u)
+        rows.append([*where[id(u)]] if copies == u.provenance else
+                    [*where[id(u)], [[p.file, p.line, p.source] for p in copies]])
+    return {"states": st_rows, "objects": ob_rows, "motions": mo_rows, "files": files,
+            "index": rows, "prepared": prepared.to_data(objects)}
 
 
-def _write_entry(path: Path, key: str, results: list[ParseResult]) -> None:
+def _write_entry(path: Path, key: str, results: list[ParseResult], blobs: list[bytes],
+                 index: UniversalIndex, prepared) -> None:
     try:
-        body = orjson.dumps(_encode(results))
+        body = orjson.dumps(_encode(results, blobs, index, prepared))
     except (TypeError, ValueError):  # e.g. a lone surrogate: such files go uncached
         return
     header = orjson.dumps({"format": FORMAT, "version": __version__, "key": key,

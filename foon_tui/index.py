@@ -107,7 +107,43 @@ class UniversalIndex:
         # Bumped by every change, so caches built on the index (the search's) can tell
         # in O(1) whether they are stale.
         self.version = 0
+        # (units, their copies) of an index made by of_distinct, until a lookup needs keys.
+        self._pending: tuple[list[FunctionalUnit], list[tuple[Provenance, ...]]] | None = None
         self.extend(units)
+
+    @classmethod
+    def of_distinct(cls, units: list[FunctionalUnit],
+                    copies: list[tuple[Provenance, ...]]) -> UniversalIndex:
+        """The index that holds ``units`` (distinct, in this order) with the provenance of
+        every unit's copies, as an index writes them out (the parse cache).
+
+        Nothing is keyed until something needs a key: iterating, counting and asking a
+        stored unit's provenance (all that a search does) cost no identity key at all.
+        """
+        self = cls()
+        del self._units, self._prov, self._by_file  # made by __getattr__ on first need
+        self._pending = (units, copies)
+        return self
+
+    def __getattr__(self, name: str):
+        # Only reached when a table is missing: an of_distinct index, keyed on first need.
+        pending = self.__dict__.get("_pending")
+        if pending is None or name not in ("_units", "_prov", "_by_file"):
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        units_by_key: dict[UnitKey, FunctionalUnit] = {}
+        prov: dict[UnitKey, dict[Provenance, None]] = {}
+        by_file: dict[str, dict[UnitKey, None]] = {}
+        with paused_gc():
+            for unit, copies in zip(*pending):
+                key = unit.key
+                units_by_key[key] = unit
+                prov[key] = dict.fromkeys(copies)
+                for p in copies:
+                    if p.file is not None:
+                        by_file.setdefault(p.file, {})[key] = None
+        self._units, self._prov, self._by_file = units_by_key, prov, by_file
+        self._pending = None
+        return getattr(self, name)
 
     def extend(self, units: Iterable[FunctionalUnit]) -> None:
         """Add many units (bulk load: the cyclic GC is paused, nothing here makes cycles)."""
@@ -205,10 +241,12 @@ class UniversalIndex:
 
     # --- lookups -----------------------------------------------------------
     def __len__(self) -> int:
-        return len(self._units)
+        pending = self._pending
+        return len(pending[0]) if pending is not None else len(self._units)
 
     def __iter__(self) -> Iterator[FunctionalUnit]:
-        return iter(self._units.values())
+        pending = self._pending
+        return iter(pending[0]) if pending is not None else iter(self._units.values())
 
     def __contains__(self, unit: FunctionalUnit | UnitKey) -> bool:
         key = unit if isinstance(unit, tuple) else unit.key
@@ -219,8 +257,20 @@ class UniversalIndex:
         return self._units.get(key)
 
     def provenance(self, unit: FunctionalUnit | UnitKey) -> tuple[Provenance, ...]:
+        pending = self._pending
+        if pending is not None and not isinstance(unit, tuple):
+            at = self._pending_at().get(id(unit))
+            if at is not None and pending[0][at] is unit:
+                return tuple(pending[1][at])
         key = unit if isinstance(unit, tuple) else unit.key
         return tuple(self._prov.get(key, ()))
+
+    def _pending_at(self) -> dict[int, int]:
+        """id() of each unit of an unkeyed index -> its place (the units are kept alive)."""
+        at = self.__dict__.get("_at")
+        if at is None:
+            at = self._at = {id(u): k for k, u in enumerate(self._pending[0])}
+        return at
 
     def units(self) -> list[FunctionalUnit]:
         """Units in insertion order, each with the provenance of all its copies."""

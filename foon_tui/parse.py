@@ -209,7 +209,7 @@ def parse_bytes(data: bytes, path: str = "<bytes>") -> ParseResult:
             )
         )
         text = data.decode("utf-8", errors="replace")
-    text = text.removeprefix("\ufeff")
+    text = text.removeprefix("\ufeff")  # as decoded() reads it
     result = parse_text(text, path)
     result.diagnostics[:0] = diags
     return result
@@ -225,21 +225,33 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
         return scan(text, path, reading) or _Parser(text, path, reading).run()
 
 
+def file_lines(text: str) -> tuple[list[str], str, bool]:
+    """The lines the parser reads in ``text`` (without their endings), the file's newline
+    and whether its last line ends in one."""
+    # CRLF only when every line ends so: in a file of mixed endings each line keeps
+    # its own '\r', so the file still writes back byte for byte.
+    crlf = text.count("\r\n")
+    newline = "\r\n" if crlf and crlf == text.count("\n") else "\n"
+    final_newline = text.endswith("\n")
+    body = text[:-1] if final_newline else text
+    lines = body.split("\n")
+    if newline == "\r\n":
+        last = lines[-1][:-1] if final_newline else lines[-1]
+        lines = [ln[:-1] for ln in lines[:-1]] + [last]
+    if text == "":
+        lines = []
+    return lines, newline, final_newline
+
+
+def decoded(data: bytes) -> str:
+    """The text the parser reads in a file's bytes (bad UTF-8 replaced, no BOM)."""
+    return data.decode("utf-8", errors="replace").removeprefix("\ufeff")
+
+
 class _Parser:
     def __init__(self, text: str, path: str, reading: Reading | None = None) -> None:
         self.path = path
-        # CRLF only when every line ends so: in a file of mixed endings each line keeps
-        # its own '\r', so the file still writes back byte for byte.
-        crlf = text.count("\r\n")
-        self.newline = "\r\n" if crlf and crlf == text.count("\n") else "\n"
-        self.final_newline = text.endswith("\n")
-        body = text[:-1] if self.final_newline else text
-        self.lines = body.split("\n")
-        if self.newline == "\r\n":
-            last = self.lines[-1][:-1] if self.final_newline else self.lines[-1]
-            self.lines = [ln[:-1] for ln in self.lines[:-1]] + [last]
-        if text == "":
-            self.lines = []
+        self.lines, self.newline, self.final_newline = file_lines(text)
         self.diags: list[Diagnostic] = []
         self.headers: list[Header] = []
         self.layout: list[str] = []

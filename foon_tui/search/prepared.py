@@ -23,9 +23,14 @@ from itertools import islice
 from ..errors import paused_gc
 from ..index import UniversalIndex
 from ..model import FunctionalUnit, KitchenItem, ObjectNode
+from ..shapes import below, opt_text, rows_below, text
 from .identity import Identity, View, item_identity, view_of
 
 INF = 1 << 30  # "cannot be made" in depth bounds
+
+# index -> (its version, a PreparedFoon built or read for it), taken by the next
+# PreparedFoon(index): see PreparedFoon.from_data and keep_for.
+_SAVED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 class Kitchen:
@@ -55,7 +60,73 @@ class PreparedFoon:
         self._index_version = getattr(self.index, "version", None)
         self.version = 0
         self._reset()
-        self._append(list(source))
+        saved = _SAVED.pop(self.index, None) if self.index is not None else None
+        if saved is not None and saved[0] == self._index_version:
+            self._adopt(saved[1])  # the parse cache's, or the one it built to save
+        else:
+            self._append(list(source))
+
+    # --- kept between runs (the parse cache, as JSON) ---------------------------
+    def to_data(self, node_number: dict[int, int]) -> dict:
+        """What building found, as JSON-able data; ``node_number`` numbers the object
+        nodes (by ``id()``) as the caller stores them."""
+        return {
+            "views": [[v.identity.label, v.states, v.ingredients, v.identity.container]
+                      for v in self.views],
+            "nodes": [[node_number[i], n] for i, (_, n) in self._node_memo.items()
+                      if i in node_number],
+            "producers": self.producers,
+            "unit_in": self.unit_in,
+            "unit_out": self.unit_out,
+            "unit_makes": self.unit_makes,
+            "weight": self.weight,
+            "bundles": self.bundles,
+        }
+
+    @classmethod
+    def from_data(cls, index: UniversalIndex, data: dict, nodes: list[ObjectNode]) -> None:
+        """Keep what :meth:`to_data` gave for ``index`` (its units, in its order): the next
+        ``PreparedFoon(index)`` takes it instead of building. Data of the wrong shape raises
+        (TypeError, ValueError, KeyError, IndexError), which makes a cache entry a miss."""
+        p = cls.__new__(cls)
+        p.version = 0
+        p._reset()
+        units = list(index)
+        views = [View(Identity(text(label), frozenset(map(text, states)),
+                               tuple(sorted(map(text, ingredients))), opt_text(container)),
+                      tuple(states), tuple(ingredients))
+                 for label, states, ingredients, container in data["views"]]
+        n_views = len(views)
+        p.views = views
+        p.ids = {v.identity: n for n, v in enumerate(views)}
+        if len(p.ids) != n_views:
+            raise ValueError("two objects with one identity")
+        for n, v in enumerate(views):
+            p.by_label.setdefault(v.identity.label, []).append(n)
+        p._node_memo = {id(nodes[i]): (nodes[i], below(n, n_views)) for i, n in data["nodes"]}
+        p.producers = rows_below(data["producers"], len(units), list)
+        p.unit_in, p.unit_out, p.unit_makes = (
+            rows_below(data[f], n_views) for f in ("unit_in", "unit_out", "unit_makes"))
+        (p.weight,) = rows_below([data["weight"]], INF, list)
+        p.bundles = [tuple((below(k, INF), text(label)) for k, label in b)
+                     for b in data["bundles"]]
+        p.units = units
+        p.motion = [u.motion.label if u.motion is not None else "" for u in units]
+        if len(p.producers) != n_views or not all(
+                len(x) == len(units) for x in (p.unit_in, p.unit_out, p.unit_makes, p.weight,
+                                                p.bundles)):
+            raise ValueError("not the prepared form of these units")
+        _SAVED[index] = (index.version, p)
+
+    def keep_for(self, index: UniversalIndex) -> None:
+        """Let the next ``PreparedFoon(index)`` take this one's structures (built already)."""
+        _SAVED[index] = (index.version, self)
+
+    def _adopt(self, other: PreparedFoon) -> None:
+        for name in ("ids", "views", "producers", "by_label", "units", "unit_in", "unit_out",
+                     "unit_makes", "motion", "weight", "bundles", "_node_memo"):
+            setattr(self, name, getattr(other, name))
+        self.version += 1
 
     # --- building -------------------------------------------------------------
     def _reset(self) -> None:

@@ -25,6 +25,12 @@ def _entries(folder):
     return sorted(folder.glob(f"*{cache.SUFFIX}")) if folder.exists() else []
 
 
+def _read(entry, files):
+    """The entry as the cache reads it for these files (None: not used)."""
+    key = json.loads(entry.read_bytes().partition(b"\n")[0])["key"]
+    return cache._read_entry(entry, key, files, [f.read_bytes() for f in files])
+
+
 def _same_results(a, b):
     assert [r.path for r in a] == [r.path for r in b]
     for x, y in zip(a, b):
@@ -48,6 +54,8 @@ def test_every_algorithm_gives_the_same_tree_from_the_cache(universal_dir, xdg):
     cache.load_cached(foon)  # a miss: parses and writes the entry
     assert len(_entries(xdg)) == 1
     index, hit, _ = cache.load_cached(foon)
+    (entry,) = _entries(xdg)
+    assert _read(entry, foon) is not None  # a hit, prepared form and all
     _same_results(fresh, hit)
     assert [index.provenance(u) for u in index] == [fresh_index.provenance(u) for u in fresh_index]
     kitchen = Kitchen(load_object_list(universal_dir / "kitchen.json"))
@@ -56,6 +64,10 @@ def test_every_algorithm_gives_the_same_tree_from_the_cache(universal_dir, xdg):
     goals = load_object_list(universal_dir / "goal_nodes.json")
     assert len(goals) == 25
     a, b = PreparedFoon(fresh_index), PreparedFoon(index)
+    assert len(b) == len(a) and b.units == a.units  # the prepared form, read back
+    for field in ("ids", "views", "producers", "by_label", "unit_in", "unit_out", "unit_makes",
+                  "motion", "weight", "bundles"):
+        assert getattr(b, field) == getattr(a, field), field
     for algorithm in ALGORITHMS:
         for goal in goals:
             ra = search(a, goal, kitchen, utensils, rates, algorithm)
@@ -89,7 +101,8 @@ def test_a_changed_file_is_a_new_entry(tmp_path, xdg):
 
 
 @pytest.mark.parametrize("damage", ["truncate", "flip", "garbage", "foreign", "wrong types",
-                                    "empty"])
+                                    "empty", "prepared out of range", "index out of range",
+                                    "prepared too short"])
 def test_damaged_or_foreign_entries_are_ignored_and_rebuilt(tmp_path, xdg, damage):
     f = tmp_path / "a.txt"
     f.write_text("//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n//\n")
@@ -110,9 +123,16 @@ def test_damaged_or_foreign_entries_are_ignored_and_rebuilt(tmp_path, xdg, damag
     elif damage == "foreign":
         header["version"] = "0.0.0-other"
         entry.write_bytes(json.dumps(header).encode() + b"\n" + body)
-    else:  # a well-formed entry whose values have the wrong types, with a matching digest
+    else:  # a well-formed entry whose values are wrong, with a matching digest
         doc = json.loads(body)
-        doc["objects"][0][0] = 5
+        if damage == "wrong types":
+            doc["objects"][0][0] = 5
+        elif damage == "prepared out of range":
+            doc["prepared"]["unit_in"][0] = [10 ** 6]
+        elif damage == "index out of range":
+            doc["index"][0] = [0, 7]
+        else:
+            doc["prepared"]["weight"] = []
         body = json.dumps(doc).encode()
         import hashlib
 
@@ -122,7 +142,7 @@ def test_damaged_or_foreign_entries_are_ignored_and_rebuilt(tmp_path, xdg, damag
     _same_results(fresh, again)
     _, hit, _ = cache.load_cached([f])  # and the rebuilt entry is whole
     _same_results(fresh, hit)
-    assert cache._read_entry(entry, header["key"], [f]) is not None
+    assert _read(entry, [f]) is not None
 
 
 def test_two_processes_writing_one_entry_leave_it_whole(universal_dir, xdg):
@@ -135,8 +155,7 @@ def test_two_processes_writing_one_entry_leave_it_whole(universal_dir, xdg):
     (entry,) = _entries(xdg)
     assert not list(xdg.glob("*.tmp"))
     _, fresh, _ = cache.load_cached([universal_dir / "FOON.txt"], use_cache=False)
-    key = json.loads(entry.read_bytes().partition(b"\n")[0])["key"]
-    hit = cache._read_entry(entry, key, [universal_dir / "FOON.txt"])
+    _, hit = _read(entry, [universal_dir / "FOON.txt"])
     _same_results(fresh, hit)
 
 

@@ -61,6 +61,27 @@ def test_remove_one_copy_then_the_unit_and_lookups_follow():
     assert ix.labels["onion"] == 0
 
 
+def test_an_index_of_distinct_units_keys_them_only_when_a_lookup_needs_it():
+    onion = obj("onion", State(label="chopped"))
+    u1 = unit("chop", [obj("onion")], [onion])
+    u2 = unit("fry", [onion], [obj("onion", State(label="fried"))], file="b.txt", line=4)
+    copies = [(*u1.provenance, Provenance(file="c.txt", line=7)), u2.provenance]
+    ix = UniversalIndex.of_distinct([u1, u2], copies)
+    built = UniversalIndex()
+    for u, c in zip([u1, u2], copies):
+        for p in c:
+            built.add(u.model_copy(update={"provenance": (p,)}))
+    assert len(ix) == 2 and list(ix) == [u1, u2]
+    assert ix.provenance(u1) == copies[0] and ix.provenance(u2) == copies[1]
+    assert u1._key is None and u2._key is None  # nothing was keyed so far
+    assert [ix.provenance(u) for u in ix] == [built.provenance(u) for u in built]
+    assert ix.producers(onion) == [u1] and ix.consumers(onion) == [u2]
+    assert ix.units() == built.units()
+    assert not ix.add(u1.model_copy(update={"provenance": (Provenance(file="d.txt"),)})).added
+    assert ix.remove_file("c.txt") == 1 and ix.remove_file("b.txt") == 1
+    assert list(ix) == [u1] and ix.provenance(u1) == (*u1.provenance, Provenance(file="d.txt"))
+
+
 def test_lookups_built_lazily_stay_in_sync_with_later_adds():
     ix = UniversalIndex()
     bowl = obj("bowl", State(label="contains", ingredients=("salt",)))
