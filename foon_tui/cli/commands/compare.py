@@ -6,7 +6,14 @@ import argparse
 import sys
 from typing import NamedTuple
 
-from .search import InputError, _seconds, add_table_options, load_inputs
+from ..options import (
+    InputError,
+    add_algorithm,
+    add_inputs_count,
+    add_optimal_options,
+    add_table_options,
+    load_inputs,
+)
 
 EPILOG = """\
 examples:
@@ -30,27 +37,22 @@ NOT_EXECUTABLE = "✗"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search.names import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(sub, "compare", help="compare retrieval algorithms over a list of goals",
                     description="Run retrieval algorithms on every goal of a goal list and "
                     "tabulate the task trees' unit counts and average success rates.",
                     epilog=EPILOG)
-    add_table_options(p)
     p.add_argument("--goals", required=True, metavar="GOALS.json",
                    help="goal list in the format of goal_nodes.json")
-    p.add_argument("--algorithm", nargs="+", action="extend", choices=ALGORITHMS,
-                   metavar="ALG", help=f"algorithms to run (default: all: {', '.join(ALGORITHMS)})")
+    add_table_options(p)
+    add_algorithm(p, several=True)
     p.add_argument("--format", choices=("markdown", "csv", "json"), default="markdown",
                    help="output format (default: markdown)")
-    p.add_argument("--objective", choices=OBJECTIVES, default="units",
-                   help="what the optimal column is best at (default: units)")
-    p.add_argument("--time-limit", type=_seconds, default=None, metavar="SECONDS",
-                   help="per goal, for the optimal column (default: 10)")
-    p.add_argument("--inputs-count", choices=("ingredients", "nodes"), default="ingredients",
-                   help="gbfs-inputs: count ingredients one by one (default, the paper's "
-                   "Table 2) or input objects")
+    add_optimal_options(p, what="the optimal column", objective="units",
+                        time_limit="per goal, for the optimal column (default: 10)")
+    add_inputs_count(p, "ingredients", "gbfs-inputs: count ingredients one by one (default, "
+                     "the paper's Table 2) or input objects")
     p.set_defaults(func=run)
 
 

@@ -6,7 +6,15 @@ import argparse
 import sys
 from pathlib import Path
 
-from .search import InputError, add_goal_options, goal_from_args, goal_usage_error, load_foons
+from ..options import (
+    InputError,
+    add_goal_options,
+    add_paths,
+    add_table_options,
+    goal_from_args,
+    goal_usage_error,
+    load_foons,
+)
 
 FORMATS = ("dot", "svg", "png", "pdf", "graphml", "json-graph", "pddl")  # = export.FORMATS
 
@@ -45,11 +53,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                     description="Write subgraph files, folders or universal FOONs as a Graphviz "
                     "drawing, GraphML, node-link JSON or a PDDL domain and problem.",
                     epilog=EPILOG)
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
+    add_paths(p, output="file to write (pddl: a folder for domain.pddl and problem.pddl); "
+              "default: stdout")
     p.add_argument("--to", required=True, choices=FORMATS, dest="to", help="output format")
-    p.add_argument("-o", "--output", metavar="OUT",
-                   help="file to write (pddl: a folder for domain.pddl and problem.pddl); "
-                   "default: stdout")
     p.add_argument("--clusters", action="store_true",
                    help="dot/svg/png/pdf: one box per source file")
     p.add_argument("--pddl-style", choices=("availability", "objects"), default="availability",
@@ -57,9 +63,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "in/on/under and is-<state> predicates on object labels")
     p.add_argument("--prune", action="store_true",
                    help="pddl: keep only the units that can take part in making the goal")
-    p.add_argument("--kitchen", metavar="K.json", help="kitchen object list (pddl init)")
-    p.add_argument("--utensils", metavar="U.txt", help="utensil labels, one per line")
-    p.add_argument("--motions", metavar="M.txt", help="motion success rates, label<TAB>rate")
+    add_table_options(p, foon=False, kitchen="kitchen object list (pddl init)")
     add_goal_options(p, "goal (optional: highlighted, and the PDDL goal)")
     p.set_defaults(func=run)
 

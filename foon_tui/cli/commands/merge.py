@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from ...errors import FoonError, os_reason
+from ..options import add_paths
 
 EPILOG = """\
 examples:
@@ -38,8 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                     description="Merge subgraph files, folders and universal FOONs into one "
                     "universal FOON, without duplicate units.",
                     epilog=EPILOG)
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
-    p.add_argument("-o", "--output", metavar="OUT", help="file to write (default: stdout)")
+    add_paths(p, output="file to write (default: stdout)")
     p.add_argument(
         "--format",
         choices=("unindexed", "indexed", "json"),

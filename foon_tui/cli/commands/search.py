@@ -5,6 +5,19 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..options import (
+    InputError,
+    add_algorithm,
+    add_goal_options,
+    add_inputs_count,
+    add_optimal_options,
+    add_table_options,
+    goal_from_args,
+    goal_usage_error,
+    load_inputs,
+    whole_number,
+)
+
 EPILOG = """\
 examples:
   foon search --foon universal/FOON.txt --goal "whipped cream" --state whipped \\
@@ -44,7 +57,6 @@ exit codes: 0 found, 1 not found (the missing items are listed), 2 bad input.
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ...search.names import ALGORITHMS, OBJECTIVES
     from ..dispatch import add_command
 
     p = add_command(sub, "search", help="retrieve a task tree for a goal",
@@ -53,23 +65,20 @@ def register(sub: argparse._SubParsersAction) -> None:
                     epilog=EPILOG)
     add_table_options(p)
     add_goal_options(p, "goal (give --goal or --goal-json)")
-    p.add_argument("--algorithm", choices=ALGORITHMS, default="bfs",
-                   help="retrieval algorithm (default: bfs)")
+    add_algorithm(p)
     opt = p.add_argument_group("optimal retrieval (--algorithm optimal)")
-    opt.add_argument("--objective", choices=OBJECTIVES, default=None,
-                     help="what the tree is best at (default: units)")
-    opt.add_argument("--time-limit", type=_seconds, default=None, metavar="SECONDS",
-                     help="stop after this long with the best tree found and its gap "
-                     "(default: 10)")
-    opt.add_argument("--alternatives", type=_count, default=None, metavar="K",
+    add_optimal_options(opt, what="the tree", objective=None,
+                        time_limit="stop after this long with the best tree found and its "
+                        "gap (default: 10)")
+    opt.add_argument("--alternatives", type=whole_number, default=None, metavar="K",
                      help="the K best distinct executable trees, best first")
     p.add_argument("--suggest-items", action="store_true",
                    help="the fewest objects to add to the kitchen for the goal to be "
                    "executable, and the fewest-unit tree they allow (exact; any --algorithm "
                    "is ignored)")
-    p.add_argument("--inputs-count", choices=("ingredients", "nodes"), default=None,
-                   help="gbfs-inputs: count a bowl's ingredients one by one (default, as in "
-                   "the paper's Table 2) or each input object once (as the course's code)")
+    add_inputs_count(p, None, "gbfs-inputs: count a bowl's ingredients one by one (default, "
+                     "as in the paper's Table 2) or each input object once (as the course's "
+                     "code)")
     p.add_argument("--format", choices=("text", "json", "foon", *TREE_EXPORTS), default="text",
                    help="text: numbered steps and figures; json: the result as JSON; "
                    "foon: the tree as a FOON file; dot, svg, graphml, pddl: the tree as for "
@@ -81,58 +90,6 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 TREE_EXPORTS = ("dot", "svg", "graphml", "pddl")
-
-
-def add_goal_options(p: argparse.ArgumentParser, title: str) -> None:
-    goal = p.add_argument_group(title)
-    goal.add_argument("--goal", metavar="LABEL", help="the goal object's label")
-    goal.add_argument("--state", action="append", default=[], metavar="S",
-                      help="a plain state of the goal (repeat for several)")
-    goal.add_argument("--ingredient", action="append", default=[], metavar="I",
-                      help="an ingredient of the goal (repeat for several)")
-    goal.add_argument("--container", metavar="C", help="the goal's container")
-    goal.add_argument("--goal-json", metavar="JSON",
-                      help="a goal as a JSON object, or FILE, FILE#INDEX (from 0) or FILE#LABEL "
-                      "for a file holding one goal or a goal list such as goal_nodes.json")
-
-
-def goal_usage_error(args: argparse.Namespace, command: str, required: bool) -> str | None:
-    """Why the goal flags do not fit together, or None."""
-    if (required or args.goal_json) and bool(args.goal) == bool(args.goal_json):
-        return (f"foon {command}: give the goal with --goal LABEL [--state S ...] or with "
-                "--goal-json JSON (one of them)")
-    if args.goal_json and (args.state or args.ingredient or args.container):
-        return (f"foon {command}: --state, --ingredient and --container go with --goal, "
-                "not with --goal-json")
-    if not args.goal and not args.goal_json and (args.state or args.ingredient
-                                                 or args.container):
-        return f"foon {command}: --state, --ingredient and --container need --goal"
-    return None
-
-
-def goal_from_args(args: argparse.Namespace, prepared):
-    """The goal identity the flags name; raises GoalError or TableError."""
-    from ...search.goals import read_goal_json, resolve, resolve_item
-
-    if args.goal_json:
-        return resolve_item(prepared, read_goal_json(args.goal_json))
-    return resolve(prepared, args.goal, args.state, args.ingredient, args.container)
-
-
-def _seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = float("nan")
-    if not value > 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return value
-
-
-def _count(text: str) -> int:
-    if not text.isdigit() or int(text) < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number from 1, got {text!r}")
-    return int(text)
 
 
 def option_errors(args: argparse.Namespace) -> str | None:
@@ -151,59 +108,6 @@ def option_errors(args: argparse.Namespace) -> str | None:
         return "--suggest-items finds the fewest items, then the fewest units: it takes no " \
                "--objective or --alternatives"
     return None
-
-
-def add_table_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--foon", action="append", required=True, metavar="PATH",
-                   help="universal FOON file or folder (repeat for several)")
-    p.add_argument("--kitchen", metavar="K.json", help="kitchen object list")
-    p.add_argument("--utensils", metavar="U.txt", help="utensil labels, one per line")
-    p.add_argument("--motions", metavar="M.txt", help="motion success rates, label<TAB>rate")
-    p.add_argument("--no-cache", action="store_true",
-                   help="parse the FOONs afresh, without the parse cache in "
-                   "$XDG_CACHE_HOME/foon-tui ('foon cache clear' empties it)")
-
-
-class InputError(Exception):
-    """Bad input: the message is printed as it is and the exit code is 2."""
-
-
-def load_foons(paths, doing: str, flag: str = "", *, cache: bool = False):
-    """(index, parse results) of the FOON files under ``paths``; raises InputError when a
-    path is missing or holds no FOON file, and warns of files with errors (``doing`` says
-    what goes on with what could be read). ``cache``: use the parse cache."""
-    from ...cache import load_cached
-
-    index, results, missing = load_cached(paths, use_cache=cache)
-    if missing:
-        raise InputError("\n".join(f"{m}:1:1: no such file or folder{flag}" for m in missing))
-    if not results:
-        raise InputError(f"{', '.join(map(str, paths))}: no FOON files found "
-                         "(expected .txt or .foon)")
-    for r in results:
-        unreadable = [d for d in r.diagnostics if d.code == "FOON100"]
-        if unreadable:  # a FIFO, a device, a file over the limit: never half a FOON
-            raise InputError(f"{unreadable[0]} (--foon)")
-        errors = [d for d in r.diagnostics if d.is_error]
-        if errors:
-            print(f"warning: {errors[0]} (and {len(errors) - 1} more errors in this file); "
-                  f"{doing} what could be read; run 'foon validate' for all", file=sys.stderr)
-    return index, results
-
-
-def load_inputs(args: argparse.Namespace):
-    """(PreparedFoon, Tables, parse results) for --foon/--kitchen/--utensils/--motions."""
-    from ...search.inputs import MissingTable, load_tables, resolve_tables
-    from ...search.prepared import PreparedFoon
-    from ...tables import TableError
-
-    index, results = load_foons(args.foon, "searching", " (--foon)", cache=not args.no_cache)
-    try:
-        tables = load_tables(resolve_tables(args.foon, args.kitchen, args.utensils,
-                                            args.motions))
-    except (MissingTable, TableError) as exc:
-        raise InputError(str(exc)) from None
-    return PreparedFoon(index), tables, results
 
 
 def dialect_of(results) -> str:

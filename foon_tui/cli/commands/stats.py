@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..options import add_paths, whole_number
+
 EPILOG = """\
 examples:
   foon stats subgraphs/                         text with bar charts
@@ -30,10 +32,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                     description="Count, chart and measure a set of FOON files: units, objects, "
                     "motions and states; time coverage of each video; object centrality; "
                     "motions without a success rate; dead ends.", epilog=EPILOG)
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
+    add_paths(p)
     p.add_argument("--format", choices=("text", "json", "csv"), default="text",
                    help="text (bar charts), json or csv (default: text)")
-    p.add_argument("--top", type=_positive_int, default=10, metavar="N",
+    p.add_argument("--top", type=whole_number, default=10, metavar="N",
                    help="entries per frequency and centrality list (default: 10)")
     p.add_argument("--gap", type=_seconds, default=10.0, metavar="SECONDS",
                    help="report gaps in a video's coverage longer than this (default: 10)")
@@ -43,12 +45,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-centrality", action="store_true",
                    help="skip centrality (the slowest part on a large FOON)")
     p.set_defaults(func=run)
-
-
-def _positive_int(text: str) -> int:
-    if not text.isdigit() or int(text) < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number from 1, got {text!r}")
-    return int(text)
 
 
 def _seconds(text: str) -> float:
@@ -65,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     from ...search.inputs import MissingTable, resolve_tables
     from ...stats import compute
     from ...tables import TableError, load_motion_rates, load_object_list
-    from .search import InputError, load_foons
+    from ..options import InputError, load_foons
 
     try:
         index, results = load_foons(args.paths, "counting")

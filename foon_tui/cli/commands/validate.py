@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from ...errors import os_reason
+from ..options import add_paths
 
 EPILOG = """\
 examples:
@@ -45,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                     description="Check FOON subgraph or universal files, and folders of them, for\n"
                     "syntax, structure, time, vocabulary and id problems.",
                     epilog=EPILOG.format(warnings=warnings))
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
+    add_paths(p)
     p.add_argument("--format", choices=("text", "json", "github"), default="text",
                    help="output format (default: text)")
     p.add_argument("--strict", action="store_true", help="exit 1 on warnings too")
