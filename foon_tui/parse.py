@@ -30,7 +30,19 @@ from .model import (
     TimePoint,
     TimeSpan,
 )
-from .times import Reading, infer_reading, is_assumed, parse_time
+from .times import (
+    ANY_TIME,
+    FORMAT_READING,
+    TIMES_HEADER,
+    Reading,
+    TimeFormat,
+    declared_format,
+    expected,
+    infer_format,
+    infer_reading,
+    is_assumed,
+    parse_time,
+)
 
 _ANGLE = re.compile(r"<([^<>]*)>")
 PROVENANCE_KEY = "provenance"
@@ -44,6 +56,9 @@ _STATES: dict[str, State] = {}
 _OBJECTS: dict[str, ObjectNode] = {}  # keyed by the block's lines, each ending in "\n"
 _MOTIONS: dict[object, Motion] = {}
 _CACHE_LIMIT = 200_000
+
+# What an empty label reads as (after its FOON102), so the unit still has a node.
+MISSING_LABEL = "?"
 
 
 def _trim_caches() -> None:
@@ -262,6 +277,8 @@ class _Parser:
         self.pending_prov: list[Provenance] = []
         self.saw_prov = False
         self._reading: Reading | None = reading  # else worked out on the first time field
+        self.declared: TimeFormat | None = None  # what a '# Times:' header says
+        self._expect: str | None = None  # what messages say a time looks like here
         _trim_caches()
         self._state_cache = _STATES
         self._object_cache = _OBJECTS
@@ -431,6 +448,11 @@ class _Parser:
             return
         if key and key.lower() == "source" and self.source is None:
             self.source = value
+        if key and key.lower() == TIMES_HEADER.lower() and self.declared is None \
+                and not self.units and not self.open:  # a header: before the first unit
+            self.declared = declared_format(value)
+            if self.declared is not None and self._reading is None:
+                self._reading = FORMAT_READING[self.declared]
         # A comment inside a unit is written back after it: its text is kept, its place is not.
         self.headers.append(Header(text=raw, key=key, value=value))
         self.layout.append("#")
@@ -443,7 +465,7 @@ class _Parser:
         if not label:
             self._error(ln, len(fields[0]) + 1, "FOON102", "object line has no label "
                         "(expected O<id><TAB>label<TAB>0|1)")
-            label = "?"
+            label = MISSING_LABEL
         flag: bool | None = None
         category: str | None = None
         marked = False
@@ -484,7 +506,7 @@ class _Parser:
         if not label:
             self._error(ln, len(fields[0]) + 1, "FOON102", "state line has no label "
                         "(expected S<id><TAB>state[<TAB>[object] or {ingredients}])")
-            label = "?"
+            label = MISSING_LABEL
         extra = [f for f in fields[2:] if f.strip()]
         related = ingredients = None
         if extra:
@@ -552,7 +574,7 @@ class _Parser:
         if not label:
             self._error(ln, len(fields[0]) + 1, "FOON102", "motion line has no label "
                         "(expected M<id><TAB>motion<TAB>start<TAB>end)")
-            label = "?"
+            label = MISSING_LABEL
         spans, form = self._spans(ln, fields)
         self.motion = Motion(
             label=label, id=ident, composite=composite, spans=spans, time_form=form, raw=raw
@@ -586,6 +608,17 @@ class _Parser:
         if len(rest) == 1 and is_assumed(first):
             p = self._point(ln, base + 1, first)
             return (TimeSpan(start=p, end=p),), "assumed"
+        if len(rest) == 1:  # a start without its end (or an end without its start)
+            k = fields.index(rest[0], 2)
+            col = base + 1 + sum(len(f) + 1 for f in fields[2:k])
+            parsed = parse_time(rest[0], self.reading, self.expect())
+            if parsed.error:  # 'slise' typed into the start field: say it is not a time
+                self._error(ln, col, parsed.code or "FOON401", parsed.error)
+            else:
+                which = "end" if fields[2].strip() else "start"
+                self._error(ln, col, "FOON110", f"motion line has a time '{first}' but no "
+                            f"{which}; expected <TAB>start<TAB>end, e.g. 1:05<TAB>1:09")
+            return (), "none"
         if len(rest) != 2:
             self._error(ln, base + 1, "FOON110", f"motion line has {len(rest)} time fields; "
                         "expected <TAB>start<TAB>end, e.g. 1:05<TAB>1:09")
@@ -595,9 +628,21 @@ class _Parser:
         end = self._point(ln, col_b, fields[3] if len(fields) > 3 else rest[1])
         return (TimeSpan(start=start, end=end),), "columns"
 
+    def expect(self) -> str:
+        """What a time of this file looks like: its declared syntax, else the one its
+        times use, else any (worked out only for a message)."""
+        if self._expect is None:
+            texts = self._time_texts()
+            fmt = self.declared or (infer_format(texts, self.reading)
+                                    if any(t[:1].isdigit() for t in texts) else None)
+            self._expect = expected(fmt) if fmt is not None else ANY_TIME
+        return self._expect
+
     def _point(self, ln: int, col: int, text: str) -> TimePoint:
         parsed = parse_time(text, self.reading)
         if parsed.error:
+            if parsed.code == "FOON401":
+                parsed = parse_time(text, self.reading, self.expect())
             self._error(ln, col, parsed.code or "FOON401", parsed.error)
         return TimePoint(text=text.strip(), seconds=parsed.seconds, assumed=parsed.assumed)
 
@@ -622,8 +667,17 @@ def _parse_provenance(value: str) -> Provenance:
     return Provenance(file=unescape_field(loc.strip()) or None, source=source)
 
 
+def declared_of(sub) -> TimeFormat | None:
+    """The time syntax a subgraph's '# Times:' header declares."""
+    values = sub.header(TIMES_HEADER)
+    return declared_format(values[0]) if values else None
+
+
 def reading_of(result: ParseResult) -> Reading:
     """How the file's three-part times were read (for writing new marks)."""
+    declared = declared_of(result.subgraph)
+    if declared is not None and FORMAT_READING[declared] is not None:
+        return FORMAT_READING[declared]
     return infer_reading(
         p.text for u in result.subgraph.units if u.motion for s in u.motion.spans
         for p in (s.start, s.end)

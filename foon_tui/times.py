@@ -44,6 +44,31 @@ class TimeFormat(str, Enum):
     HMMSS = "h:mm:ss"
 
 
+# A file may say how its times are written: '# Times: m:ss:xx'. New files get one (the
+# syntax chosen when the file was created), so a three-part time never has to be guessed.
+TIMES_HEADER = "Times"
+
+# How a syntax reads a three-part time, and an example of it for messages.
+FORMAT_READING = {TimeFormat.MSS: None, TimeFormat.MSSXX: Reading.HUNDREDTHS,
+                  TimeFormat.HMMSS: Reading.HOURS}
+FORMAT_EXAMPLE = {TimeFormat.MSS: "1:05", TimeFormat.MSSXX: "1:05:30",
+                  TimeFormat.HMMSS: "0:01:05"}
+ANY_TIME = "m:ss, m:ss:xx or Assumed"  # what a time field takes when the file does not say
+
+
+def declared_format(value: str | None) -> TimeFormat | None:
+    """The syntax a '# Times:' header names ('m:ss', 'm:ss:xx', 'h:mm:ss'), else None."""
+    try:
+        return TimeFormat((value or "").strip().lower())
+    except ValueError:
+        return None
+
+
+def expected(fmt: TimeFormat) -> str:
+    """What a time field of a file in ``fmt`` takes, for messages."""
+    return f"{fmt.value}, e.g. {FORMAT_EXAMPLE[fmt]}, or Assumed"
+
+
 class ParsedTime(NamedTuple):
     seconds: float | None
     assumed: bool
@@ -55,22 +80,23 @@ def is_assumed(text: str) -> bool:
     return text.strip().lower() in ASSUMED_WORDS
 
 
-def parse_time(text: str, reading: Reading = Reading.HUNDREDTHS) -> ParsedTime:
-    """Parse one time field. Never raises; problems come back in ``error``."""
+def parse_time(text: str, reading: Reading = Reading.HUNDREDTHS,
+               expect: str = ANY_TIME) -> ParsedTime:
+    """Parse one time field. Never raises; problems come back in ``error``.
+
+    ``expect`` is what the messages say a time looks like (the file's own syntax when
+    it is known, see :func:`expected`)."""
     t = text.strip()
     if is_assumed(t):
         return ParsedTime(None, True, None, None)
     if not t:
-        return ParsedTime(None, False, "empty time (expected m:ss, m:ss:xx or Assumed)", "FOON401")
+        return ParsedTime(None, False, f"empty time (expected {expect})", "FOON401")
     shown = t if len(t) <= 40 else t[:37] + "..."
     if not _NUMERIC.match(t):
-        return ParsedTime(
-            None, False, f"malformed time '{shown}' (expected m:ss, m:ss:xx or Assumed)", "FOON401"
-        )
+        return ParsedTime(None, False, f"malformed time '{shown}' (expected {expect})", "FOON401")
     if any(len(part) > MAX_TIME_DIGITS for part in re.split(r"[:.]", t)):
         return ParsedTime(None, False, f"time '{shown}' has a part of more than "
-                          f"{MAX_TIME_DIGITS} digits (expected m:ss, m:ss:xx or Assumed)",
-                          "FOON401")
+                          f"{MAX_TIME_DIGITS} digits (expected {expect})", "FOON401")
     frac = 0.0
     if "." in t:
         t, _, f = t.partition(".")

@@ -19,7 +19,7 @@ from .diagnostics import Diagnostic
 from .limits import MAX_FUZZY_CHARS
 from .model import FunctionalUnit, MotionRates, ObjectNode
 from .names import name_problem, shorten, unit_names
-from .parse import ParseResult, UnitLines, parse_text, reading_of
+from .parse import MISSING_LABEL, ParseResult, UnitLines, parse_text, reading_of
 from .times import Reading
 
 __all__ = [
@@ -345,22 +345,22 @@ class _Checker:
                 if not u.inputs:
                     self.emit(self.motion_line(i), 1, "FOON202",
                               f"unit has no input objects; add the O lines of what "
-                              f"'{m.label}' uses above its M line")
+                              f"{_motion_name(m)} uses above its M line")
                 if not u.outputs:
                     self.emit(self.motion_line(i), 1, "FOON203",
                               f"unit has no output objects; add the O lines of what "
-                              f"'{m.label}' produces below its M line")
+                              f"{_motion_name(m)} produces below its M line")
                 elif u.inputs and u.key[1] == u.key[2]:
                     self.emit(self.motion_line(i), self.col(self.motion_line(i), field=1),
                               "FOON206",
-                              f"outputs are identical to the inputs, so '{m.label}' changes "
+                              f"outputs are identical to the inputs, so {_motion_name(m)} changes "
                               "nothing; add the state it produces to the output objects")
             key = u.key
             first = seen.get(key)
             if first is None:
                 seen[key] = i
             else:
-                what = f"motion '{m.label}'" if m else "no motion"
+                what = ("motion " + _motion_name(m)) if m else "no motion"
                 self.emit(self.unit_line(i), 1, "FOON205",
                           f"unit repeats the unit on line {self.unit_line(first)} ({what}, same "
                           "inputs and outputs); merging keeps one copy, so delete this one "
@@ -426,7 +426,7 @@ class _Checker:
 
         for i, u in enumerate(units):
             m = u.motion
-            if m is not None:
+            if m is not None and m.label != MISSING_LABEL:  # FOON102 reports it
                 if rates is not None and rates.get(m.label) is None:
                     note("FOON301", m.label, (i, "M"))
                 elif check_words and ctx.is_unknown_motion(m.label):
@@ -540,6 +540,12 @@ class _Checker:
         if len(where) == 1:
             return self.motion_line(where[0])
         return self.object_line(*where)
+
+
+def _motion_name(m) -> str:
+    """How messages name a unit's motion; an empty one (read as '?', reported by
+    FOON102) is not shown as if it were a motion called '?'."""
+    return "this unit's motion (empty)" if m.label == MISSING_LABEL else f"'{m.label}'"
 
 
 def _order(d: Diagnostic) -> tuple:

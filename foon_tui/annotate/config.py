@@ -118,6 +118,11 @@ class EditorSection(_Section):
     new_files: str = Field(
         "subgraphs", title="folder for new subgraph files",
         description="Folder where new subgraph files are created.")
+    time_precision: Literal["m:ss", "m:ss:xx", "h:mm:ss"] = Field(
+        "m:ss", title="time syntax offered for new files",
+        description='Time syntax a new file is offered (asked when it is created): "m:ss", '
+        '"m:ss:xx" (hundredths, a mark at 1.24 s is 0:01:24) or "h:mm:ss". It is written as '
+        "the file's '# Times:' header, and marks keep it.")
 
 
 class JournalSection(_Section):

@@ -23,6 +23,7 @@ from ..errors import os_reason
 from ..model import Dialect, FunctionalUnit, Header, Subgraph
 from ..parse import ParseResult, parse_bytes
 from ..paths import foon_suffix
+from ..times import TIMES_HEADER, TimeFormat
 from ..write import write_text
 
 # Parser codes that mean the text could not be read as FOON at all.
@@ -190,9 +191,15 @@ class Document:
 
     @classmethod
     def new(cls, path: Path, display: str, *, dialect: Dialect = "indexed",
-            source: str | None = None) -> Document:
-        headers = (Header(text=f"# Source:\t{source}", key="Source", value=source),) if source else ()
-        sub = Subgraph(dialect=dialect, headers=headers)
+            source: str | None = None, times: TimeFormat | None = None) -> Document:
+        """A file not yet on disk; ``times`` is written as its '# Times:' header, so its
+        times always read (and marks are always written) in that syntax."""
+        headers = [Header(text=f"# Source:\t{source}", key="Source", value=source)] \
+            if source else []
+        if times is not None and dialect == "indexed":  # only indexed files have times
+            headers.append(Header(text=f"# {TIMES_HEADER}:\t{times.value}", key=TIMES_HEADER,
+                                  value=times.value))
+        sub = Subgraph(dialect=dialect, headers=tuple(headers))
         result = ParseResult(display, sub, [], [], [])
         return cls(path, display, result, None, exists=False)
 

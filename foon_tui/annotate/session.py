@@ -20,6 +20,7 @@ from ..diagnostics import Diagnostic
 from ..index import UniversalIndex
 from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
 from ..parse import ParseResult, parse_text, read_file, reading_of
+from ..times import TimeFormat
 from .document import Document, Fingerprint, IdAllocator, changed_on_disk, combine_ids, file_ids
 from .editing import DraftCheck, UnitDraft, check_draft
 from .workspace import Workspace, input_problem
@@ -339,7 +340,9 @@ class Session:
         return doc
 
     def new_document(self, name: str, *, source: str | None = None,
-                     dialect: Dialect | None = None) -> Document:
+                     dialect: Dialect | None = None, times: TimeFormat | None = None) -> Document:
+        """A new file (written on its first save); ``times``: its time syntax, by
+        default ``[editor] time_precision``."""
         name = name.strip()
         if not name.endswith((".txt", ".foon")):
             name += ".txt"
@@ -352,8 +355,9 @@ class Session:
                              "new files go inside it")
         if path.exists() or shown in self.documents:
             raise FileExistsError(f"{shown} already exists; open it with ctrl+o instead")
-        doc = Document.new(path, shown, dialect=dialect or self.ws.config.editor.dialect,
-                           source=source)
+        editor = self.ws.config.editor
+        doc = Document.new(path, shown, dialect=dialect or editor.dialect, source=source,
+                           times=times or TimeFormat(editor.time_precision))
         self.documents[shown] = doc
         return doc
 

@@ -43,7 +43,7 @@ APP: list[KeySpec] = [
             show=False, priority=True),
     KeySpec("open-file", "ctrl+o", "open_file", "Open", "Open or switch to a subgraph file",
             priority=True),
-    KeySpec("new-file", "ctrl+t", "new_file", "New file", "Create a new subgraph file",
+    KeySpec("new-file", "ctrl+t", "new_file", "New file", "Create a new subgraph file (asks its dialect and time syntax)",
             show=False, priority=True),
     KeySpec("new-unit", "ctrl+n", "new_unit", "New unit",
             "Start a new unit after the selected one", priority=True),

@@ -559,3 +559,32 @@ def test_checker_asks_the_context_public_questions_only():
                and not n.attr.startswith("__")
                and not (isinstance(n.value, ast.Name) and n.value.id == "self")}
     assert not private, f"_Checker reads private fields: {sorted(private)}"
+
+
+@pytest.mark.parametrize("times, header, message", [
+    # issue 9: 'slise' typed into the start field said "motion line has 1 time fields"
+    ("slise\t", "", "FOON401 malformed time 'slise' (expected m:ss, m:ss:xx or Assumed)"),
+    ("\tslise", "", "FOON401 malformed time 'slise' (expected m:ss, m:ss:xx or Assumed)"),
+    ("slise\t", "# Times:\tm:ss:xx\n",
+     "FOON401 malformed time 'slise' (expected m:ss:xx, e.g. 1:05:30, or Assumed)"),
+    ("0:05\t", "", ("FOON110 motion line has a time '0:05' but no end; expected "
+                   "<TAB>start<TAB>end, e.g. 1:05<TAB>1:09")),
+])
+def test_one_time_field_says_what_is_wrong_with_it(times, header, message):
+    text = (f"{header}//\nO1\tbread\t1\nS1\twhole\nM1\tslice\t{times}\n"
+            "O1\tbread\t0\nS2\tsliced\n//\n")
+    assert [str(d).split(": ", 1)[1] for d in validate_text(text, "x.txt")] == [message]
+
+
+def test_a_file_in_m_ss_says_so_in_a_malformed_time():
+    text = ("//\nO1\tbread\t1\nS1\twhole\nM1\tslice\t0:01\t0:03\nO1\tbread\t0\nS2\tsliced\n"
+            "//\nO1\tbread\t0\nS2\tsliced\nM2\tcut\tslise\t0:09\nO1\tbread\t0\nS3\tdiced\n//\n")
+    assert [d.message for d in validate_text(text, "x.txt")] == [
+        "malformed time 'slise' (expected m:ss, e.g. 1:05, or Assumed)"]
+
+
+def test_an_empty_motion_is_not_named_as_if_it_were_called_question_mark():
+    text = "//\nO1\tbread\t1\nS1\twhole\nM1\t\t0:01\t0:02\n//\n"
+    messages = [d.message for d in validate_text(text, "x.txt")]
+    assert any("this unit's motion (empty) produces" in m for m in messages)
+    assert not any("'?'" in m for m in messages)

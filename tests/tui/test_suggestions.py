@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+
 from tests.helpers.app import build, demo_copy, settle
 
 pytestmark = pytest.mark.asyncio
@@ -49,3 +50,4 @@ async def test_relation_list_is_match_then_count_with_the_top_row_highlighted(tm
         await pilot.pause()
         assert box.open and box._items[:3] == ["plastic bag", "water", "kettle"]
         assert "here" in box.content.plain.split("\n")[0]
+

@@ -1024,7 +1024,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
 
     def action_new_file(self) -> None:
         folder = self.session.display(self.workspace.new_file_dir)
-        self.app.push_screen(NewFileScreen(folder, self.workspace.config.editor.dialect),
+        editor = self.workspace.config.editor
+        self.app.push_screen(NewFileScreen(folder, editor.dialect, editor.time_precision),
                              self._create_file)
 
     def _create_file(self, spec: dict | None) -> None:
@@ -1032,7 +1033,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             return
         try:
             doc = self.session.new_document(spec["name"], source=spec["source"],
-                                            dialect=spec["dialect"])
+                                            dialect=spec["dialect"], times=spec.get("times"))
         except (FileExistsError, ValueError) as exc:
             notify_text(self, str(exc), severity="error")
             return

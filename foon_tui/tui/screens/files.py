@@ -26,6 +26,7 @@ from textual.widgets.option_list import Option
 
 from ...annotate.completions import rank
 from ...errors import os_reason
+from ...times import FORMAT_EXAMPLE, TimeFormat
 from ..keyorder import KeyHold
 
 if TYPE_CHECKING:
@@ -275,10 +276,11 @@ class NewFileScreen(ModalScreen[dict | None]):
 
     BINDINGS: ClassVar = [Binding("escape", "cancel", "Cancel", id="new-cancel")]
 
-    def __init__(self, folder: str, dialect: str) -> None:
+    def __init__(self, folder: str, dialect: str, times: str = "m:ss") -> None:
         super().__init__()
         self.folder = folder
         self.dialect = dialect
+        self.times = times  # [editor] time_precision: the syntax offered first
 
     def compose(self) -> ComposeResult:
         with Vertical(id="new-box", classes="dialog"):
@@ -289,6 +291,11 @@ class NewFileScreen(ModalScreen[dict | None]):
             yield Select([("indexed (O12, S3, M7 with times)", "indexed"),
                           ("un-indexed (O, S, M)", "unindexed")], value=self.dialect,
                          allow_blank=False, id="new-dialect")
+            yield Select([(f"times {fmt.value} (e.g. {FORMAT_EXAMPLE[fmt]}){note}", fmt.value)
+                          for fmt, note in ((TimeFormat.MSS, ", whole seconds"),
+                                            (TimeFormat.MSSXX, ", hundredths"),
+                                            (TimeFormat.HMMSS, ", hours"))],
+                         value=self.times, allow_blank=False, id="new-times")
             yield Static("", id="new-error")
             with Horizontal(classes="buttons"):
                 yield Button("Create", variant="primary", id="new-create")
@@ -313,7 +320,8 @@ class NewFileScreen(ModalScreen[dict | None]):
             return
         self.dismiss({"name": name,
                       "source": self.query_one("#new-source", Input).value.strip() or None,
-                      "dialect": self.query_one("#new-dialect", Select).value})
+                      "dialect": self.query_one("#new-dialect", Select).value,
+                      "times": TimeFormat(self.query_one("#new-times", Select).value)})
 
     @on(Button.Pressed, "#new-cancel-button")
     def action_cancel(self) -> None:
