@@ -183,9 +183,11 @@ class Reloaded(DocumentMessage):
 
 @dataclass(eq=False)
 class SearchDone(Message):
-    """A search finished (``result``: a SearchResult)."""
+    """A search finished (``result``: a SearchResult; ``within``: the file searched
+    alone, None for the universal FOON)."""
 
     result: Any
+    within: str | None = None
 
 
 class SearchFailed(Failed):

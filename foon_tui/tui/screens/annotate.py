@@ -1067,32 +1067,39 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             pane.show_error("Type a goal first (F4 goes to the goal field)")
             self.action_focus_pane("search")
             return
+        only = None
+        if pane.scope == "file":
+            if self.doc is None:
+                pane.show_error("No file open to search alone: open one (ctrl+o), or "
+                                "search the whole FOON")
+                return
+            only = self.doc
         pane.show_running(text)
-        self._search_worker(text, pane.algorithm, pane.kitchen, shopping)
+        self._search_worker(text, pane.algorithm, pane.kitchen, shopping, only)
 
     @work(thread=True, exclusive=True, group="search")
     def _search_worker(self, text: str, algorithm: str, kitchen: str | None,
-                       shopping: bool = False) -> None:
+                       shopping: bool = False, only: Document | None = None) -> None:
         from ...annotate.goals import goal_from_text
         from ...search.goals import GoalError
 
         try:
             goal = goal_from_text(self.session, text)
             if shopping:
-                result = self.session.suggest_items(goal, kitchen)
+                result = self.session.suggest_items(goal, kitchen, only=only)
             else:
-                result = self.session.search(goal, algorithm, kitchen)
+                result = self.session.search(goal, algorithm, kitchen, only=only)
         except GoalError as exc:
             self.post_message(SearchFailed(str(exc)))
             return
         except Exception as exc:  # noqa: BLE001 - a search bug must not take the editor down
             self.post_message(SearchFailed(f"search failed: {exc}"))
             return
-        self.post_message(SearchDone(result))
+        self.post_message(SearchDone(result, only.display if only is not None else None))
 
     @on(SearchDone)
     def _search_done(self, event: SearchDone) -> None:
-        self.search_pane.show_result(event.result)
+        self.search_pane.show_result(event.result, event.within)
 
     @on(SearchFailed)
     def _search_failed(self, event: SearchFailed) -> None:

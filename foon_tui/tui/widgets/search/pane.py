@@ -51,7 +51,12 @@ as a tree" shows it as goal <- unit <- inputs instead (Enter or a click folds).
 found and its gap. A tree the other algorithms find but that cannot run (it has a
 cycle) is marked "✗ cannot run". When nothing can be made, **Suggest items** lists the
 fewest objects to add to the kitchen, and the tree they allow.
+
+The **scope** choice beside the kitchen searches the whole universal FOON, or the open
+file's units alone (with the kitchen): does my recipe make its goal by itself?
 """
+
+    SCOPES = (("all FOON", "universal"), ("this file", "file"))
 
     def __init__(self, *, source: CompletionSource | None = None,
                  id: str | None = None) -> None:
@@ -67,6 +72,8 @@ fewest objects to add to the kitchen, and the tree they allow.
             yield Select([(a, a) for a in ALGORITHMS], value="bfs", allow_blank=False,
                          id="algorithm", compact=True)
             yield Select([], id="kitchen", compact=True, prompt="kitchen")
+            yield Select(self.SCOPES, value="universal", allow_blank=False, id="scope",
+                         compact=True)
         yield Static(Text("Enter or F5 runs the search", style="dim"), id="search-summary")
         suggest = Button("Suggest items to add", id="suggest", compact=True)
         suggest.display = False
@@ -93,6 +100,16 @@ fewest objects to add to the kitchen, and the tree they allow.
     @algorithm.setter
     def algorithm(self, value: str) -> None:
         self.query_one("#algorithm", Select).value = value
+
+    @property
+    def scope(self) -> str:
+        """"universal" (the whole universal FOON) or "file" (the open file alone)."""
+        v = self.query_one("#scope", Select).value
+        return v if v in ("universal", "file") else "universal"
+
+    @scope.setter
+    def scope(self, value: str) -> None:
+        self.query_one("#scope", Select).value = value
 
     @property
     def kitchen(self) -> str | None:
@@ -162,10 +179,13 @@ fewest objects to add to the kitchen, and the tree they allow.
         self.query_one("#tree", Tree).clear()
         self.query_one("#search-summary", Static).update(Text(message, style="bold red"))
 
-    def show_result(self, result) -> None:
+    def show_result(self, result, within: str | None = None) -> None:
+        """``within``: the file searched alone (None: the universal FOON)."""
         self.result = result
         steps = self.query_one("#steps", OptionList)
         summary = Text()
+        if within is not None:
+            summary.append(f"in {within} alone: ", style="bold")
         if result.found:
             summary.append("✓ found ", style="bold green")
             avg = result.average_success_rate
