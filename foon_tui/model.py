@@ -181,6 +181,15 @@ class State(Value):
         return k
 
 
+def state_text(s: State) -> str:
+    """A state as a person reads it: ``chopped``, ``in [bowl]``, ``contains {a,b}``."""
+    if s.related is not None:
+        return f"{s.label} [{','.join(s.related)}]"
+    if s.ingredients is not None:
+        return f"{s.label} {{{','.join(s.ingredients)}}}"
+    return s.label
+
+
 @_value_class
 class ObjectNode(Value):
     """An object node: label, ordered states and, in the indexed dialect, its slot's flags."""

@@ -115,22 +115,28 @@ def line_problem_of(node: ObjectNode | State | Motion) -> str | None:
     return None
 
 
-def unit_ids(u: FunctionalUnit) -> Iterator[int]:
+def _node_fields(u: FunctionalUnit, name: str) -> Iterator:
+    """Field ``name`` of each line's node of ``u`` (objects, states, motion) that has it."""
     for o in u.inputs + u.outputs:
-        if o.id is not None:
-            yield o.id
-        yield from (s.id for s in o.states if s.id is not None)
-    if u.motion is not None and u.motion.id is not None:
-        yield u.motion.id
+        value = getattr(o, name)
+        if value is not None:
+            yield value
+        for s in o.states:
+            value = getattr(s, name)
+            if value is not None:
+                yield value
+    if u.motion is not None:
+        value = getattr(u.motion, name)
+        if value is not None:
+            yield value
+
+
+def unit_ids(u: FunctionalUnit) -> Iterator[int]:
+    return _node_fields(u, "id")
 
 
 def raw_lines(u: FunctionalUnit) -> Iterator[str]:
-    for o in u.inputs + u.outputs:
-        if o.raw is not None:
-            yield o.raw
-        yield from (s.raw for s in o.states if s.raw is not None)
-    if u.motion is not None and u.motion.raw is not None:
-        yield u.motion.raw
+    return _node_fields(u, "raw")
 
 
 def subgraph_problems(sub: Subgraph, *, names: bool = True, strict: bool = True

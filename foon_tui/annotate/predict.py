@@ -23,7 +23,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
-from ..model import FunctionalUnit, ObjectKey, ObjectNode, State
+from ..model import FunctionalUnit, ObjectKey, ObjectNode, State, state_text
 
 Side = Literal["in", "out"]
 LIMIT = 8
@@ -64,21 +64,13 @@ class UsualStates:
     files: int
 
     def describe(self) -> str:
-        return ", ".join(describe_state(s) for s in self.states)
-
-
-def describe_state(s: State) -> str:
-    if s.related is not None:
-        return f"{s.label} [{','.join(s.related)}]"
-    if s.ingredients is not None:
-        return f"{s.label} {{{','.join(s.ingredients)}}}"
-    return s.label
+        return ", ".join(state_text(s) for s in self.states)
 
 
 def describe_object(o: ObjectNode) -> str:
     if not o.states:
         return o.label
-    return f"{o.label} ({', '.join(describe_state(s) for s in o.states)})"
+    return f"{o.label} ({', '.join(state_text(s) for s in o.states)})"
 
 
 def object_key(label: str, states: Iterable[tuple[str, str]]) -> ObjectKey | None:

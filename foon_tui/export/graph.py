@@ -12,17 +12,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
-from ..model import FunctionalUnit, ObjectKey, ObjectNode, Provenance, State
+from ..model import FunctionalUnit, ObjectKey, ObjectNode, Provenance, State, state_text
 from ..search.identity import Identity, view_of
-
-
-def state_text(s: State) -> str:
-    """A state as a person reads it: ``chopped``, ``in [bowl]``, ``contains {a,b}``."""
-    if s.related is not None:
-        return f"{s.label} [{','.join(s.related)}]"
-    if s.ingredients is not None:
-        return f"{s.label} {{{','.join(s.ingredients)}}}"
-    return s.label
 
 
 @dataclass(slots=True)
