@@ -83,6 +83,14 @@ class FoonApp(OrderedKeysApp):
         self._screen_options = {"video": video, "video_headless": video_headless,
                                 "watch_interval": watch_interval}
 
+    def get_driver_class(self):
+        driver = super().get_driver_class()
+        if driver.__name__ == "LinuxDriver":  # a real terminal (tests run headless)
+            from .terminal import AltKeyDriver
+
+            return AltKeyDriver
+        return driver
+
     def get_default_screen(self) -> AnnotateScreen:
         return AnnotateScreen(self.workspace, self.session, self.journal,
                               launch=self.trust.launch, timings=self.timings,
@@ -158,7 +166,8 @@ class FoonApp(OrderedKeysApp):
 
     def _palette_targets(self) -> dict[str, object]:
         main = self.main_screen
-        targets: dict[str, object] = {"App": main, "Editor": main.editor, "Video": main}
+        targets: dict[str, object] = {"App": main, "Editor": main.editor, "Move": main,
+                                      "Video": main}
         lists = main.query(UnitList)
         if lists:
             targets["Units"] = lists.first()

@@ -95,6 +95,24 @@ EDITOR: list[KeySpec] = [
             priority=True),
 ]
 
+# Jumps in the unit editor, from anywhere on the work surface. alt+shift+letter is
+# ESC + capital, which a terminal and tmux pass on; not alt+shift+o (ESC O starts the
+# terminal's own key sequences). Start and end sit on the mark keys' letters.
+MOVE: list[KeySpec] = [
+    KeySpec("go-inputs", "alt+shift+i", "go('inputs')", "Inputs",
+            "Go to the first input's label", show=False, priority=True),
+    KeySpec("go-motion", "alt+shift+m", "go('motion')", "Motion", "Go to the motion",
+            show=False, priority=True),
+    KeySpec("go-start", "alt+shift+w", "go('start')", "Start", "Go to the motion's start time",
+            show=False, priority=True),
+    KeySpec("go-end", "alt+shift+e", "go('end')", "End", "Go to the motion's end time",
+            show=False, priority=True),
+    KeySpec("go-outputs", "alt+shift+u", "go('outputs')", "Outputs",
+            "Go to the first output's label", show=False, priority=True),
+    KeySpec("go-empty", "alt+shift+f", "go('empty')", "First empty",
+            "Go to the unit's first empty field", show=False, priority=True),
+]
+
 UNITS: list[KeySpec] = [
     KeySpec("edit-unit", "enter", "edit_selected", "Edit", "Edit the selected unit"),
     KeySpec("delete-unit", "delete", "delete_selected", "Delete",
@@ -106,9 +124,14 @@ UNITS: list[KeySpec] = [
 ]
 
 COMPLETION: list[KeySpec] = [
-    KeySpec("complete-next", "down", "complete_move(1)", "Next", "Next suggestion",
+    KeySpec("complete-next", "down", "complete_move(1)", "Next",
+            "Next suggestion; with no list open, the row below (same column)",
             show=False, palette=False),
-    KeySpec("complete-previous", "up", "complete_move(-1)", "Previous", "Previous suggestion",
+    KeySpec("complete-previous", "up", "complete_move(-1)", "Previous",
+            "Previous suggestion; with no list open, the row above (same column)",
+            show=False, palette=False),
+    KeySpec("complete-open", "ctrl+space,ctrl+@", "complete_open", "Suggest",
+            "Open the suggestions for the field (typing opens them too)",
             show=False, palette=False),
     KeySpec("complete-accept", "enter", "submit", "Accept",
             "Take the highlighted suggestion (→ at the end of the text too); "
@@ -231,6 +254,7 @@ WORK: list[KeySpec] = [replace(s, action=f"app.{s.action}") if s in GLOBAL else 
 GROUPS: dict[str, list[KeySpec]] = {
     "App": APP,
     "Editor": EDITOR,
+    "Move": MOVE,
     "Units": UNITS,
     "Video": VIDEO,
     "Video mode": VIDEO_MODE,

@@ -45,7 +45,7 @@ from ...annotate.workspace import Workspace
 from ...errors import os_reason
 from ...video.marking import MarkRefused
 from ...video.segment import Span, SpanChange
-from ..keymap import VIDEO, WORK, bindings
+from ..keymap import MOVE, VIDEO, WORK, bindings
 from ..messages import (
     AllSaved,
     ChangedOnDisk,
@@ -102,7 +102,7 @@ def notify_text(widget: Widget, message: str, **kwargs) -> None:
 
 
 class AnnotateScreen(HandOnActions, VideoActions, Screen):
-    BINDINGS = bindings(WORK) + bindings(VIDEO)
+    BINDINGS = bindings(WORK) + bindings(MOVE) + bindings(VIDEO)
 
     def __init__(self, workspace: Workspace, session: Session, journal: Journal | None, *,
                  video: bool = True, video_headless: bool = False,
@@ -1106,6 +1106,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self.search_pane.show_error(event.text)
 
     # --- panes ---------------------------------------------------------------------
+    def action_go(self, target: str) -> None:
+        """Jump to a part of the unit editor (alt+shift+i/m/w/e/u/f), in this key's turn."""
+        self.editor.go(target)
+
     def action_focus_pane(self, name: str) -> None:
         if name in ("search", "steps") and not self.side_visible:
             self.action_toggle_pane("side")

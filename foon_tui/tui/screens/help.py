@@ -15,6 +15,17 @@ from textual.widgets import Markdown, Static
 from ..keymap import GROUPS, effective_keys
 
 
+# Where the cursor goes after each action (the editor keeps to these).
+FOCUS_RULES = [
+    "A field reached by a jump, Tab or Up/Down has its text selected: typing replaces it",
+    "After alt+i / alt+o / alt+d: the new object's label; alt+s: the new state; "
+    "alt+x: the row above",
+    "After ctrl+n or Enter on a unit: the first input's label; alt+p: the first empty "
+    "field (relations are optional)",
+    "Undo, redo and a save leave the cursor where it is",
+]
+
+
 def key_table(keymap: dict[str, str]) -> Table:
     table = Table(box=None, expand=True, pad_edge=False, show_header=True,
                   header_style="bold")
@@ -34,6 +45,8 @@ def key_table(keymap: dict[str, str]) -> Table:
     table.add_row("suggestions", "", "Best match first (exact, prefix, word, substring, fuzzy), "
                   "then the count shown; the top row is highlighted. In an empty field the "
                   "unit's or file's own words lead, marked 'here'")
+    for rule in FOCUS_RULES:
+        table.add_row("", "", rule)
     return table
 
 

@@ -4,8 +4,8 @@ A :class:`CompletingInput` asks its
 :class:`~foon_tui.annotate.completions.CompletionSource` for candidates, ranks them
 with :func:`~foon_tui.annotate.completions.rank`, and shows the ranked list in the
 one :class:`SuggestionList` of its screen, drawn over the form under the field;
-Down/Up move, Enter (or → at the end of the text) takes a suggestion, Escape
-closes the list. Tab never takes one: it always moves to the next field, so the
+typing or ctrl+space opens it, Down/Up move in it, Enter (or → at the end of the
+text) takes a suggestion, Escape closes the list. Tab never takes one: it always moves to the next field, so the
 same keys give the same text however late the list opens. The list never takes
 the focus, so typing goes on in the field.
 """
@@ -206,6 +206,9 @@ class CompletingInput(Input):
             return
         if box.option_count:
             box.highlighted = ((box.highlighted or 0) + delta) % box.option_count
+
+    def action_complete_open(self) -> None:
+        self.refresh_suggestions()
 
     def _accept_open(self) -> bool:
         box = self._open_list()

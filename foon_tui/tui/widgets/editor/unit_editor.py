@@ -39,6 +39,16 @@ from ...messages import DirtyChanged, DraftChanged
 from .completion import CompletingInput
 
 Path = tuple  # ("in"|"out", j, k|None, field) or ("motion", field)
+# A focus target: the first empty field (not a relation, which is optional), once built.
+FIRST_EMPTY: Path = ("first-empty",)
+# Where the jump keys (keymap.MOVE) go.
+JUMPS: dict[str, Path] = {"inputs": ("in", 0, None, "label"), "motion": ("motion", "label"),
+                          "start": ("motion", "start"), "end": ("motion", "end"),
+                          "outputs": ("out", 0, None, "label"), "empty": FIRST_EMPTY}
+
+
+def editor_of(widget: Widget) -> UnitEditor | None:
+    return next((n for n in widget.ancestors if isinstance(n, UnitEditor)), None)
 
 
 class FieldInput(CompletingInput):
@@ -50,15 +60,24 @@ class FieldInput(CompletingInput):
                          classes=classes, compact=True, disabled=disabled)
         self.path = path
 
+    @property
+    def editor(self) -> UnitEditor | None:
+        return editor_of(self)
+
     def _watch_value(self, value: str) -> None:
         super()._watch_value(value)
         # Straight to the editor, not through Input.Changed: the diagnostics then land
         # in the same screen update as the keystroke (a message hop costs a frame).
-        for node in self.ancestors:
-            if isinstance(node, UnitEditor):
-                node.field_changed(self.path, value)
-                break
+        if (editor := self.editor) is not None:
+            editor.field_changed(self.path, value)
 
+    def action_complete_move(self, delta: int) -> None:
+        # Up/Down move in an open list, else to the row above/below.
+        editor = self.editor
+        if self._open_list() is None and editor is not None:
+            editor.move_row(self, delta)
+        else:
+            super().action_complete_move(delta)
 
     async def action_submit(self) -> None:
         # Enter with no list open: the next field now, in this key's turn (a Submitted
@@ -78,10 +97,8 @@ class MovedBox(Checkbox):
     def watch_value(self) -> None:
         super().watch_value()
         # Straight to the editor, as a field does: a save right after sees the flag.
-        for node in self.ancestors:
-            if isinstance(node, UnitEditor):
-                node.field_changed(self.path, self.value)
-                break
+        if (editor := editor_of(self)) is not None:
+            editor.field_changed(self.path, self.value)
 
     @property
     def BUTTON_INNER(self) -> str:  # Textual's name for the button's face
@@ -185,8 +202,11 @@ class UnitEditor(VerticalScroll):
     BINDINGS = bindings(EDITOR)
     HELP = """\
 **Unit editor.** Type the input objects, the motion and the output objects.
-Labels, states and motions complete from the universal FOON (Down opens the list,
-Enter or → takes the highlighted top suggestion: best match, then the count shown). Tab and shift+Tab always move between fields. Relations are `[object]` or `{a,b}`.
+Labels, states and motions complete from the universal FOON (typing or ctrl+space opens
+the list, Enter or → takes the highlighted top suggestion: best match, then the count
+shown). Tab and shift+Tab always move between fields; Up/Down go to the row above/below
+when no list is open. **alt+shift+i / m / w / e / u / f** jump to the inputs, motion,
+start, end, outputs, first empty field. Relations are `[object]` or `{a,b}`.
 Diagnostics below the form are those `foon validate` gives this unit in the file.
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
@@ -366,10 +386,51 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             self._building = False
             self.post_message(DirtyChanged())  # the screen's title says if edits are unsaved
             if self._focus_path is not None:
-                w = self._field(self._focus_path)
-                self._focus_path = None
-                if w is not None:
-                    self.screen.set_focus(w)  # now, not after the keys already queued
+                path, self._focus_path = self._focus_path, None
+                self._focus_now(path)  # now, not after the keys already queued
+
+    def _usable(self, w: Widget) -> bool:
+        return not w.disabled and w.display
+
+    def _focus_now(self, path: Path) -> bool:
+        if path == FIRST_EMPTY:
+            # relations are optional: the first empty label, state, motion or time
+            empty = [w for w in self.query(FieldInput)
+                     if self._usable(w) and not w.value and w.path[-1] != "relation"]
+            path = empty[0].path if empty else self.first_path()
+        w = self._field(path)
+        if w is None or not self._usable(w):
+            return False
+        self.screen.set_focus(w)
+        return True
+
+    def focus_path(self, path: Path) -> None:
+        """Put the cursor on a field now, or when the rows being built are mounted."""
+        if self._building:
+            self._focus_path = path
+        else:
+            self._focus_now(path)
+
+    def go(self, target: str) -> None:
+        """A jump key: ``target`` is one of :data:`JUMPS`."""
+        self.focus_path(JUMPS[target])
+
+    def move_row(self, field: Widget, delta: int) -> None:
+        """Up/Down with no list open: the row above or below ``field``'s row, in the
+        same column where that row has one (else its last field)."""
+        rows = [r for r in self.query(".row") if self._row_fields(r)]
+        here = field.parent
+        if here not in rows:
+            return
+        i = rows.index(here) + delta
+        if not 0 <= i < len(rows):
+            return  # the first or last row: stay
+        column = self._row_fields(here).index(field)
+        target = self._row_fields(rows[i])
+        self.screen.set_focus(target[min(column, len(target) - 1)])
+
+    def _row_fields(self, row: Widget) -> list[Widget]:
+        return [w for w in row.children if isinstance(w, FieldInput) and self._usable(w)]
 
     def _field(self, path: Path) -> Widget | None:
         for w in self.query(FieldInput):
@@ -392,8 +453,10 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             where = f"after unit {self.insert_at}" if self.insert_at else "at the top"
             text = f"New unit ({where})"
         else:
-            m = self.doc.units[self.index].motion if self.index < n else None
-            text = f"Unit {self.index + 1} of {n}" + (f": {m.label}" if m else "")
+            # the motion being edited, as the raw view shows it (not the file's, which
+            # an undo under an edited unit changes)
+            motion = self.draft.motion.strip()
+            text = f"Unit {self.index + 1} of {n}" + (f": {motion}" if motion else "")
         if self.read_only:
             text += "  [read-only]"
         elif self.dirty:
@@ -574,7 +637,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         draft = chain_draft(self.doc.units[prev_i])
         draft.outputs = [ObjectDraft(states=[StateDraft()])]
         self.post_message(DraftChanged())
-        return self.new_unit(prev_i + 1, draft, focus=("motion", "label"))
+        return self.new_unit(prev_i + 1, draft, focus=FIRST_EMPTY)
 
     def previous_index(self) -> int | None:
         """The unit a chained unit follows: the one edited, or the one before a new unit."""
@@ -610,10 +673,11 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         if self.dirty or self.doc is None:
             return
         n = len(self.doc.units)
+        here = self._focused_path()  # the cursor stays in its field
         if self.index is not None and self.index < n:
-            self.load_unit(self.index)
+            self.load_unit(self.index, focus=here)
         elif new_if_gone:
-            self.new_unit(min(self.insert_at or n, n))
+            self.new_unit(min(self.insert_at or n, n), focus=here)
 
     def first_path(self) -> Path:
         return ("in", 0, None, "label") if self.draft.inputs else ("motion", "label")
@@ -622,7 +686,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         if self._building:  # rows are being mounted: focus when they are
             self._focus_path = self._focus_path or self.first_path()
             return
-        fields = [w for w in self.query(FieldInput) if not w.disabled and w.display]
+        fields = [w for w in self.query(FieldInput) if self._usable(w)]
         if fields:
             self.screen.set_focus(fields[0])
         else:
