@@ -14,14 +14,13 @@ from textual.widgets import Markdown, Static
 
 from ..keymap import GROUPS, effective_keys
 
-
 # Where the cursor goes after each action (the editor keeps to these).
 FOCUS_RULES = [
     "A field reached by a jump, Tab or Up/Down has its text selected: typing replaces it",
-    "After alt+i / alt+o / alt+d: the new object's label; alt+s: the new state; "
-    "alt+x: the row above",
-    "After ctrl+n or Enter on a unit: the first input's label; alt+p: the first empty "
-    "field (relations are optional)",
+    ("After alt+i / alt+o / alt+d: the new object's label; alt+s: the new state; "
+     "alt+x: the row above"),
+    ("After ctrl+n or Enter on a unit: the first input's label; alt+p: the first empty "
+     "field (relations are optional)"),
     "Undo, redo and a save leave the cursor where it is",
 ]
 
