@@ -245,7 +245,6 @@ class TimePoint(Value):
     FIELDS = ("text", "seconds", "assumed")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"text": None, "seconds": None, "assumed": False}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, text: str, seconds: float | None = None, assumed: bool = False) -> None:
         _set(self, "text", text)
@@ -262,7 +261,6 @@ class TimeSpan(Value):
     FIELDS = ("start", "end", "separator")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"start": None, "end": None, "separator": ","}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, start: TimePoint, end: TimePoint,
                  separator: Literal[",", "-"] = ",") -> None:
@@ -299,7 +297,6 @@ class Provenance(Value):
     FIELDS = ("file", "line", "source")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"file": None, "line": None, "source": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, file: str | None = None, line: int | None = None,
                  source: str | None = None) -> None:
@@ -319,7 +316,6 @@ class FunctionalUnit(Value):
     __slots__ = (*FIELDS, "_key")
     DEFAULTS: ClassVar[dict] = {"inputs": (), "motion": None, "outputs": (), "provenance": ()}
     _CACHES = ("_key",)
-    _REPR_SKIP = frozenset()
 
     def __init__(self, inputs: tuple[ObjectNode, ...] = (), motion: Motion | None = None,
                  outputs: tuple[ObjectNode, ...] = (),
@@ -350,7 +346,6 @@ class Header(Value):
     FIELDS = ("text", "key", "value")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"text": None, "key": None, "value": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, text: str, key: str | None = None, value: str | None = None) -> None:
         _set(self, "text", text)
@@ -367,7 +362,6 @@ class Subgraph(Value):
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"dialect": "indexed", "headers": (), "units": (), "layout": None,
                 "newline": "\n", "final_newline": True, "provenance_comments": False}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, dialect: Dialect = "indexed", headers: tuple[Header, ...] = (),
                  units: tuple[FunctionalUnit, ...] = (), layout: tuple[str, ...] | None = None,
@@ -444,7 +438,6 @@ class KitchenItem(Value):
     FIELDS = ("label", "states", "ingredients", "container")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"label": None, "states": list, "ingredients": list, "container": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, label: str, states: list[str] | None = None,
                  ingredients: list[str] | None = None, container: str | None = None) -> None:

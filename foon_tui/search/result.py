@@ -23,7 +23,6 @@ class Obj(Value):
     FIELDS = ("label", "states", "ingredients", "container")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"label": None, "states": list, "ingredients": list, "container": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, label: str, states: list[str] | None = None,
                  ingredients: list[str] | None = None, container: str | None = None) -> None:
@@ -70,7 +69,6 @@ class Source(Value):
     FIELDS = ("file", "line", "video", "unmet")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"file": None, "line": None, "video": None, "unmet": list}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, file: str | None = None, line: int | None = None,
                  video: str | None = None, unmet: list[Obj] | None = None) -> None:
@@ -94,7 +92,6 @@ class UnitRef(Value):
     FIELDS = ("motion", "file", "line")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"motion": None, "file": None, "line": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, motion: str, file: str | None = None, line: int | None = None) -> None:
         _set(self, "motion", motion)
@@ -118,7 +115,6 @@ class BlockedLink(Value):
     FIELDS = ("object", "unit", "others")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"object": None, "unit": None, "others": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, object: Obj, unit: UnitRef, others: int) -> None:
         _set(self, "object", object)
@@ -144,7 +140,6 @@ class Blocked(Value):
     FIELDS = ("object", "chain", "tried")
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"object": None, "chain": list, "tried": list}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, object: Obj, chain: list[BlockedLink] | None = None,
                  tried: list[UnitRef] | None = None) -> None:
@@ -185,7 +180,6 @@ class Step(Value):
     __slots__ = FIELDS
     DEFAULTS: ClassVar[dict] = {"motion": None, "success_rate": None, "inputs": list, "outputs": list,
                 "source": None}
-    _REPR_SKIP = frozenset()
 
     def __init__(self, motion: str, success_rate: float | None, inputs: list[Obj],
                  outputs: list[Obj], source: Source) -> None:
