@@ -27,6 +27,7 @@ from ..model import FunctionalUnit, ObjectKey, ObjectNode, State, state_text
 
 Side = Literal["in", "out"]
 LIMIT = 8
+USUAL_SHARE = 0.5
 VOTERS = 64  # the items of each shared label that vote in the overlap tier
 _CACHE_LIMIT = 512  # answers kept per question (the same draft is asked on every key)
 
@@ -62,6 +63,14 @@ class UsualStates:
 
     states: tuple[State, ...]
     files: int
+    share: float  # of the label's uses on that side: how usual
+
+    @property
+    def usual(self) -> bool:
+        """Usual enough to fill in: at least half of the label's uses on that side, in
+        more than one file (on FOON.txt + FOON-111, the top state set of a label passes
+        for 8% of the objects, and is then the right one for 63% of them)."""
+        return self.files >= 2 and self.share >= USUAL_SHARE
 
     def describe(self) -> str:
         return ", ".join(state_text(s) for s in self.states)
@@ -197,7 +206,8 @@ class Predictor:
         """The state sets ``label`` has most often on ``side`` ('in' or 'out')."""
         label = " ".join(label.split())
         found = self._usual.get((label, side), ())
-        return [UsualStates(self._states[k], n) for k, n in found[:limit]]
+        total = sum(n for _, n in found) or 1
+        return [UsualStates(self._states[k], n, n / total) for k, n in found[:limit]]
 
     def _cached(self, key: tuple, compute):
         hit = self._cache.get(key)

@@ -90,6 +90,10 @@ EDITOR: list[KeySpec] = [
     KeySpec("toggle-moved", "alt+m", "toggle_moved", "Moved",
             "Toggle the motion flag (0/1) of the object under the cursor", show=False,
             priority=True),
+    KeySpec("take-proposal", "alt+h", "take_proposal", "Proposal",
+            "Fill the outputs with the universal FOON's proposal for these inputs and this "
+            "motion (shown beside Outputs; again: the next one); the cursor goes to the "
+            "first output", show=False, priority=True),  # the Outputs heading shows it
     KeySpec("revert-unit", "alt+r", "revert", "Revert",
             "Throw away the edits to this unit since it was last applied", show=False,
             priority=True),

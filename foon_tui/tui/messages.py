@@ -104,6 +104,10 @@ class Loaded(Message):
     pending: list
 
 
+class PredictorReady(Message):
+    """The session's predictor was (re)built from the universal FOON as it is now."""
+
+
 @dataclass(eq=False)
 class Failed(Message):
     """Something could not be done; ``text`` says why, in one line."""

@@ -85,6 +85,10 @@ def test_usual_states_depend_on_the_side(predictor):
     assert [s.describe() for s in predictor.states("bread", "out", limit=9)][2:] == [
         "buttered", "cubed", "sliced, in [bowl]"]
     assert predictor.states("anvil", "in") == []
+    whole, sliced = predictor.states("bread", "in")[0], predictor.states("bread", "out")[0]
+    assert whole.share == 5 / 7 and whole.usual  # filled in when bread is taken as an input
+    assert sliced.share == 2 / 7 and not sliced.usual  # as an output: too mixed to guess
+    assert not predictor.states("tomato", "in")[0].usual  # always whole, but in one file
 
 
 def test_object_key_is_the_models_identity():

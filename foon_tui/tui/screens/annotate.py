@@ -45,7 +45,7 @@ from ...annotate.workspace import Workspace
 from ...errors import os_reason
 from ...video.marking import MarkRefused
 from ...video.segment import Span, SpanChange
-from ..keymap import MOVE, VIDEO, WORK, bindings
+from ..keymap import EDITOR, MOVE, VIDEO, WORK, bindings, effective_keys
 from ..messages import (
     AllSaved,
     ChangedOnDisk,
@@ -62,6 +62,7 @@ from ..messages import (
     Opened,
     OpenStep,
     PickFile,
+    PredictorReady,
     Reloaded,
     Saved,
     SaveFailed,
@@ -301,6 +302,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             return
         self.completions.clear()
         self._refresh_universal()
+        self._predict_worker()
         self.search_pane.set_kitchens(self.session.kitchen_names)
         if self.doc is not None:
             self.editor.revalidate()
@@ -327,6 +329,21 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         for note in self.workspace.notes:
             self.log(note)
         self._start_watching()
+        self.editor.proposal_key = effective_keys(
+            next(s for s in EDITOR if s.id == "take-proposal"),
+            getattr(self.app, "keymap_in_use", {}))  # as foon.toml remaps it
+        self._predict_worker()
+
+    @work(thread=True, exclusive=True, group="predict")
+    def _predict_worker(self) -> None:
+        """Index the universal FOON for prediction, off the UI thread (after a load, a
+        save or a change on disk); the editor keeps the old one until then."""
+        if self.session.build_predictor():
+            self.post_message(PredictorReady())
+
+    @on(PredictorReady)
+    def _predictor_ready(self) -> None:
+        self.editor.predictor_ready()
 
     def _refresh_universal(self) -> None:
         with self.session.lock:
@@ -771,6 +788,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             self.refresh_units()
         self.completions.clear()
         self._refresh_universal()
+        self._predict_worker()
         self.universal.show_merge(merge_text(report))
         notify_text(self, f"Saved {report.display}" + (
             f"; {len(report.duplicates)} unit(s) already in the universal FOON"

@@ -18,7 +18,7 @@ from rich.text import Text
 from textual import events
 from textual.widgets import Input, Static
 
-from ....annotate.completions import CompletionSource, rank
+from ....annotate.completions import Candidates, CompletionSource, lead_with, rank
 from ...keymap import COMPLETION, bindings
 
 
@@ -49,6 +49,7 @@ class SuggestionList(Static, can_focus=False):
         self._items: list[str] = []
         self._counts: Mapping[str, int] = {}
         self._lead: frozenset[str] = frozenset()
+        self._notes: Mapping[str, str] = {}
         self._highlighted: int | None = None
         self._geometry: tuple[int, int, int, int] | None = None
 
@@ -76,20 +77,26 @@ class SuggestionList(Static, can_focus=False):
                 t.append(f"  {self._counts[c]}", style="dim")
             if c in self._lead:
                 t.append("  here", style="dim italic")  # why it leads an empty query
+            if self._notes.get(c):  # a prediction, or a label's usual states
+                t.append(f"  {self._notes[c]}", style="dim italic")
         self.update(t, layout=False)
 
     def show_for(self, owner: CompletingInput, items: list[str], counts: Mapping[str, int],
-                 lead: frozenset[str] = frozenset()) -> None:
+                 lead: frozenset[str] = frozenset(),
+                 notes: Mapping[str, str] | None = None) -> None:
         """Show ``items`` in their order, the top one highlighted; ``lead`` are those
-        put first for being in this unit or file (marked "here")."""
+        put first for being in this unit or file (marked "here"); ``notes`` say why a
+        prediction leads, or what a label's usual states are."""
         self.owner = owner
         if not items:
             self.hide()
             return
         self._items, self._counts, self._highlighted = items, counts, 0
         self._lead = lead
+        self._notes = notes = notes or {}
         screen = self.screen
-        width = max(24, min(60, max(len(c) + 6 * (c in lead) for c in items) + 10))
+        width = max(24, min(72, max(len(c) + 6 * (c in lead) + len(notes.get(c, "")) + 2 * (
+            c in notes) for c in items) + 10))
         height = len(items) + 2
         region = owner.region
         y = region.bottom
@@ -154,17 +161,35 @@ class CompletingInput(Input):
         start = max(text.rfind(ch, 0, cur) for ch in "[{,") + 1
         return start, cur
 
+    def candidates(self) -> Candidates:
+        """What this field completes from (a field may ask with more context)."""
+        return self.source.candidates(self.kind)
+
+    def predictions(self) -> dict[str, str]:
+        """Items predicted for this very field, best first, each with the note that says
+        why (they lead the list when they match); none by default."""
+        return {}
+
+    def notes(self, items: list[str]) -> dict[str, str]:
+        """A note to show beside some of ``items`` (a label's usual states); none here."""
+        return {}
+
     def refresh_suggestions(self) -> None:
         box = self.suggestions
         if box is None or self.source is None or not self.has_focus:
             return
-        counts, first = self.source.candidates(self.kind)
+        counts, first = self.candidates()
         a, b = self._token()
         query = self.value[a:b]
         items = rank(query, counts, first=first)
+        predicted = self.predictions()
+        if predicted:
+            items = lead_with(query, predicted, items)
         if len(items) == 1 and items[0] == query.strip():
             items = []  # nothing to offer beyond what is typed
-        box.show_for(self, items, counts, frozenset(first) if not query.strip() else frozenset())
+        notes = {**self.notes(items), **predicted}
+        box.show_for(self, items, counts, frozenset(first) if not query.strip() else frozenset(),
+                     notes)
 
     def close_suggestions(self) -> None:
         box = self.suggestions

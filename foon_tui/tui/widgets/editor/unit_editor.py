@@ -32,7 +32,10 @@ from ....annotate.editing import (
     chain_draft,
     draft_from_unit,
     draft_lines,
+    object_draft,
+    relation_text,
 )
+from ....annotate.predict import EXACT, LABELS, Proposal, object_key
 from ....diagnostics import Diagnostic
 from ...keymap import EDITOR, bindings
 from ...messages import DirtyChanged, DraftChanged
@@ -79,11 +82,45 @@ class FieldInput(CompletingInput):
         else:
             super().action_complete_move(delta)
 
+    # The editor knows the unit around the field: it predicts, and notes usual states.
+    def candidates(self):
+        if isinstance(self.source, UnitEditor):
+            return self.source.field_candidates(self.path, self.kind)
+        return super().candidates()
+
+    def predictions(self) -> dict[str, str]:
+        if isinstance(self.source, UnitEditor):
+            return self.source.field_predictions(self.path, self.kind)
+        return {}
+
+    def notes(self, items: list[str]) -> dict[str, str]:
+        if isinstance(self.source, UnitEditor):
+            return self.source.field_notes(self.path, self.kind, items)
+        return {}
+
+    def accept(self, choice: str) -> None:
+        super().accept(choice)
+        if isinstance(self.source, UnitEditor):
+            self._taken = self.source.suggestion_taken(self.path, choice)
+
+    async def _after_accept(self) -> None:
+        # Taking a label may fill its usual states (new rows): the keys typed next wait
+        # for them, so they land where they were meant to.
+        taken, self._taken = getattr(self, "_taken", None), None
+        if taken is not None:
+            await taken
+
     async def action_submit(self) -> None:
         # Enter with no list open: the next field now, in this key's turn (a Submitted
         # message would move the focus after the keys typed next).
-        if not self._accept_open():
+        if self._accept_open():
+            await self._after_accept()
+        else:
             self.screen.focus_next()
+
+    async def action_cursor_right(self, select: bool = False) -> None:
+        super().action_cursor_right(select)
+        await self._after_accept()
 
 
 class MovedBox(Checkbox):
@@ -186,14 +223,18 @@ class ObjectBlock(Vertical):
             if self.indexed:
                 yield MovedBox((side, j, None, "moved"), o.moved, disabled=self.read_only)
         for k, s in enumerate(o.states):
-            with Horizontal(classes="state-row row"):
-                yield Marker((side, j, k))
-                yield FieldInput((side, j, k, "state"), s.label, kind="states",
-                                 placeholder="state", source=self.source, classes="state",
-                                 disabled=self.read_only)
-                yield FieldInput((side, j, k, "relation"), s.relation, kind="relation",
-                                 placeholder="[object] or {a,b}", source=self.source,
-                                 classes="relation", disabled=self.read_only)
+            yield self.state_row(k, s)
+
+    def state_row(self, k: int, s: StateDraft) -> Horizontal:
+        side, j = self.side, self.j
+        return Horizontal(
+            Marker((side, j, k)),
+            FieldInput((side, j, k, "state"), s.label, kind="states", placeholder="state",
+                       source=self.source, classes="state", disabled=self.read_only),
+            FieldInput((side, j, k, "relation"), s.relation, kind="relation",
+                       placeholder="[object] or {a,b}", source=self.source,
+                       classes="relation", disabled=self.read_only),
+            classes="state-row row")
 
 
 class UnitEditor(VerticalScroll):
@@ -228,6 +269,8 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
         self._build_lock: asyncio.Lock | None = None
         self._blocks_version = 0
         self._last_build: asyncio.Future | None = None
+        self.proposal_key = "alt+h"  # the take-proposal key as remapped (set by the screen)
+        self._taken_proposal: tuple | None = None  # (signature, index, outputs as taken)
 
     # --- layout ----------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -243,7 +286,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
                              source=None, classes="time")
             yield FieldInput(("motion", "end"), "", kind="time", placeholder="end",
                              source=None, classes="time")
-        yield Static("Outputs", classes="section")
+        yield Static("Outputs", id="outputs-title", classes="section")
         yield Vertical(id="outputs")
         yield Static("", id="diagnostics")
         yield Static("", id="raw")
@@ -256,6 +299,173 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
             d = self.draft
             first = [o.label for o in (*d.inputs, *d.outputs) if o.label.strip()]
         return counts, first
+
+    # --- prediction from the universal FOON ------------------------------------------
+    @property
+    def predictor(self):
+        return self.session.predictor if self.session is not None else None
+
+    def input_keys(self) -> list:
+        """The identities of the inputs typed so far (objects without a label left out)."""
+        keys = [object_key(o.label, [(s.label, s.relation) for s in o.states])
+                for o in self.draft.inputs]
+        return [k for k in keys if k is not None]
+
+    def predicted_motions(self, limit: int = 5):
+        p = self.predictor
+        return p.motions(self.input_keys(), limit=limit) if p is not None else []
+
+    def proposals(self) -> list[Proposal]:
+        """Whole outputs for the motion typed after these inputs, most files first."""
+        p = self.predictor
+        if p is None:
+            return []
+        return p.outputs(self.input_keys(), self.draft.motion)
+
+    def _usual(self, path: Path, label: str | None = None):
+        p = self.predictor
+        if p is None or len(path) != 4:
+            return []
+        side, j = path[0], path[1]
+        objs = self._objs(side)
+        if label is None:
+            if j >= len(objs):
+                return []
+            label = objs[j].label
+        return p.states(label, side)
+
+    def field_candidates(self, path: Path, kind: str) -> Candidates:
+        return self.candidates(kind)
+
+    def field_predictions(self, path: Path, kind: str) -> dict[str, str]:
+        """What leads the field's list: the motions units with these inputs use; in a
+        state field, the states the object's label usually has on its side."""
+        if kind == "motions":
+            word = {EXACT: "with these inputs", LABELS: "with these labels"}
+            return {m.motion: f"{m.files} file{'s' * (m.files != 1)} "
+                              f"{word.get(m.tier, 'with similar inputs')}"
+                    for m in self.predicted_motions()}
+        if kind == "states":
+            typed = {s.label for s in self._objs(path[0])[path[1]].states}
+            out: dict[str, str] = {}
+            for usual in self._usual(path):
+                for st in usual.states:
+                    if st.label not in typed:
+                        out.setdefault(st.label, "usual here")
+            return out
+        return {}
+
+    def field_notes(self, path: Path, kind: str, items: list[str]) -> dict[str, str]:
+        """Beside each label offered: the states it usually has on this side."""
+        if kind != "labels" or self.predictor is None or len(path) != 4:
+            return {}
+        notes = {}
+        for item in items:
+            usual = self._usual(path, item)
+            if usual and usual[0].usual and usual[0].states:
+                notes[item] = f"+ {usual[0].describe()}"  # what taking it fills in
+        return notes
+
+    def suggestion_taken(self, path: Path, choice: str) -> asyncio.Future | None:
+        """A label suggestion was taken: fill the object's state rows, when none is typed
+        yet, with the states this label usually has on this side (at least half of its
+        uses there: see UsualStates.usual). The cursor stays in the label."""
+        if len(path) != 4 or path[3] != "label" or self.read_only:
+            return None
+        side, j = path[0], path[1]
+        objs = self._objs(side)
+        if j >= len(objs) or any(s.label.strip() or s.relation.strip()
+                                 for s in objs[j].states):
+            return None
+        usual = self._usual(path, choice)
+        if not usual or not usual[0].usual or not usual[0].states:
+            return None
+        obj = objs[j]
+        rows = len(obj.states)
+        filled = [StateDraft(st.label, relation_text(st)) for st in usual[0].states]
+        obj.states = filled + obj.states[len(filled):]
+        for k, st in enumerate(filled[:rows]):  # the rows there are: set as if typed
+            for f, value in (("state", st.label), ("relation", st.relation)):
+                w = self._field((side, j, k, f))
+                if isinstance(w, FieldInput) and w.value != value:
+                    w.set_quietly(value)
+        self.post_message(DraftChanged())
+        self.revalidate()
+        blocks = [b for b in self.query(ObjectBlock) if (b.side, b.j) == (side, j)]
+        if len(filled) <= rows or not blocks:
+            return None
+        # More states than rows: add rows to this object only. Nothing is rebuilt, so
+        # the cursor stays in the label (Tab goes to its first state).
+        new_rows = [blocks[0].state_row(k, st) for k, st in enumerate(filled) if k >= rows]
+        return asyncio.ensure_future(self._mount_rows(blocks[0], new_rows))
+
+    async def _mount_rows(self, block: ObjectBlock, rows: list[Horizontal]) -> None:
+        await block.mount_all(rows)
+        self.revalidate()  # the new rows' markers
+
+    def _proposal_signature(self) -> tuple:
+        return (tuple(sorted(self.input_keys())), " ".join(self.draft.motion.split()))
+
+    def _show_proposal(self) -> None:
+        """The Outputs heading names the proposal that the take-proposal key would take."""
+        title = self.query("#outputs-title")
+        if not title:
+            return
+        text = Text("Outputs", no_wrap=True, overflow="ellipsis")
+        choice = self._next_proposal()
+        if choice is not None:
+            i, proposals = choice
+            p = proposals[i]
+            text.append(f"  {self.proposal_key}: ", style="bold")
+            text.append(p.describe(), style="not bold")
+            n = len(proposals)
+            more = f" · {i + 1} of {n}" if n > 1 else ""
+            text.append(f"  ({p.files} file{'s' * (p.files != 1)}{more})", style="dim not bold")
+        update_if_changed(title.first(Static), text, fixed=True)
+
+    def _next_proposal(self) -> tuple[int, list[Proposal]] | None:
+        """(index, proposals) of what the take-proposal key takes now; None when it
+        would take nothing (no proposal, or outputs typed by hand)."""
+        if self.read_only:
+            return None
+        proposals = self.proposals()
+        if not proposals:
+            return None
+        outs = self.draft.outputs
+        taken = self._taken_proposal
+        if taken is not None and outs == taken[2]:  # untouched since taken: the next one
+            if taken[0] == self._proposal_signature():
+                return (taken[1] + 1) % len(proposals), proposals
+            return 0, proposals
+        if all(o.blank for o in outs):
+            return 0, proposals
+        return None
+
+    async def action_take_proposal(self) -> None:
+        """Fill the outputs with the whole proposal (again: the next one). Never over
+        outputs typed by hand."""
+        choice = self._next_proposal()
+        if choice is None:
+            if self.proposals():
+                self.notify("The outputs are already typed: remove them (alt+x) or revert "
+                            "(alt+r) to take a proposal", severity="warning")
+            elif not self.draft.motion.strip():
+                self.notify("Type the inputs and the motion first: the proposal is what "
+                            "universal units with them produce", severity="warning")
+            else:
+                self.notify("No universal unit with this motion has inputs like these",
+                            severity="warning")
+            return
+        i, proposals = choice
+        self.draft.outputs = [object_draft(o, keep=False) for o in proposals[i].outputs]
+        self._taken_proposal = (self._proposal_signature(), i,
+                                [o.copy() for o in self.draft.outputs])
+        await self._structure_changed(("out", 0, None, "label"))
+
+    def predictor_ready(self) -> None:
+        """A new predictor: show what it proposes for the unit being typed."""
+        if self.is_mounted:
+            self._show_proposal()
 
     @property
     def indexed(self) -> bool:
@@ -544,6 +754,7 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
                                     no_wrap=True, overflow="ellipsis") if lines else "")
         if self.is_mounted:
             self._update_title()
+            self._show_proposal()
 
     # --- where the cursor is ----------------------------------------------------
     def _focused_path(self) -> Path | None:
@@ -565,7 +776,8 @@ With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video k
 
     # --- actions -------------------------------------------------------------
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        edits = {"add_object", "add_state", "duplicate_object", "remove_row", "toggle_moved"}
+        edits = {"add_object", "add_state", "duplicate_object", "remove_row", "toggle_moved",
+                 "take_proposal"}
         return not (self.read_only and action in edits)
 
     async def action_add_object(self, side: str) -> None:

@@ -1,0 +1,122 @@
+"""Prediction in the editor: after the inputs the motion list leads with the motions units
+with those inputs use; after the motion one key takes a whole output proposal; a label
+taken from the list brings its usual states."""
+
+from __future__ import annotations
+
+import re
+
+from tests.helpers.app import build, demo_copy, settle, until
+
+TEA = "subgraphs/green_tea.txt"
+
+
+async def new_unit_with_inputs(pilot, inputs: list[tuple[str, str]]) -> None:
+    """A new unit after the selected one, its inputs typed as an annotator does."""
+    app = pilot.app
+    await pilot.press("ctrl+n")
+    await settle(pilot)
+    for n, (label, state) in enumerate(inputs):
+        if n:
+            await pilot.press("alt+i")
+            await settle(pilot)
+        await pilot.press(*label, "escape", "tab", "tab", *state, "escape")
+        await pilot.pause()
+    assert [(o.label, o.states[0].label) for o in app.main_screen.editor.draft.inputs] == \
+        inputs
+
+
+async def test_typed_inputs_put_their_motion_on_top_and_one_key_takes_the_outputs(tmp_path):
+    root = demo_copy(tmp_path)
+    before = (root / TEA).read_text()
+    app = build(root, video=False)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        ed = app.main_screen.editor
+        assert app.session.predictor is not None  # built in a worker after the load
+        box = app.main_screen.query_one("#suggestions")
+        # scrambled_eggs.txt cracks a whole egg into an empty bowl; nothing else does
+        await new_unit_with_inputs(pilot, [("egg", "whole"), ("bowl", "empty")])
+        await pilot.press("tab", "tab")  # the relation, then the motion
+        assert app.focused.path == ("motion", "label")
+        await pilot.press("down")  # open the list
+        await pilot.pause()
+        counts = app.main_screen.completions.candidates("motions")[0]
+        from foon_tui.annotate.completions import rank
+
+        assert rank("", counts)[0] != "crack"  # by counts alone it would not lead
+        assert box.current() == "crack"
+        assert "1 file with these inputs" in str(box.render())
+        await pilot.press("escape", *"c")  # typed: still first among what matches
+        await pilot.pause()
+        assert box.current() == "crack"
+        await pilot.press("enter")
+        await pilot.pause()
+        assert ed.draft.motion == "crack"
+        heading = str(ed.query_one("#outputs-title").render())
+        assert "alt+h: bowl (contains {egg}) + egg (cracked, in [bowl])" in heading
+        await pilot.press("alt+h")  # one key: the whole proposal
+        await settle(pilot)
+        assert app.focused.path == ("out", 0, None, "label")  # where it is documented to go
+        outs = [(o.label, [(s.label, s.relation) for s in o.states]) for o in ed.draft.outputs]
+        assert outs == [("bowl", [("contains", "{egg}")]),
+                        ("egg", [("cracked", ""), ("in", "[bowl]")])]
+        await pilot.press("ctrl+s")
+        await until(pilot, lambda: (root / TEA).read_text() != before, "the save")
+        await settle(pilot)
+    saved = (root / TEA).read_text()
+    assert re.search(r"//\nO\d+\tegg\t0\nS\d+\twhole\nO\d+\tbowl\t0\nS\d+\tempty\n"
+                     r"M\d+\tcrack\nO\d+\tbowl\t0\nS\d+\tcontains\t\{egg\}\nO\d+\tegg\t0\n"
+                     r"S\d+\tcracked\nS\d+\tin\t\[bowl\]\n//\n", saved), saved
+
+
+async def test_the_proposal_never_overwrites_typed_outputs(tmp_path):
+    root = demo_copy(tmp_path)
+    app = build(root, video=False)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        ed = app.main_screen.editor
+        await new_unit_with_inputs(pilot, [("egg", "whole"), ("bowl", "empty")])
+        await pilot.press("alt+h")  # no motion yet: nothing to propose
+        await settle(pilot)
+        assert all(o.blank for o in ed.draft.outputs)
+        await pilot.press("tab", "tab", *"crack", "escape", "alt+h")
+        await settle(pilot)
+        assert [o.label for o in ed.draft.outputs] == ["bowl", "egg"]
+        await pilot.press("end", *" x")  # the annotator edits the proposal: it is theirs now
+        await pilot.pause()
+        assert ed.draft.outputs[0].label == "bowl x"
+        assert "alt+h" not in str(ed.query_one("#outputs-title").render())
+        await pilot.press("alt+h")
+        await settle(pilot)
+        assert [o.label for o in ed.draft.outputs] == ["bowl x", "egg"]  # kept
+
+
+async def test_a_label_taken_from_the_list_brings_its_usual_states(tmp_path):
+    root = demo_copy(tmp_path)
+    app = build(root, video=False)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        ed = app.main_screen.editor
+        box = app.main_screen.query_one("#suggestions")
+        await pilot.press("ctrl+n")
+        await settle(pilot)
+        # a tomato goes in whole, on the cutting board, in 2 of the 3 files that use one
+        await pilot.press(*"toma")
+        await pilot.pause()
+        assert box.current() == "tomato"
+        assert "+ whole, in [cutting board]" in str(box.render())
+        # the keys after Enter land after the new state row is there, in order
+        await pilot.press("enter", "tab", "tab", *"diced")
+        await settle(pilot)
+        o = ed.draft.inputs[0]
+        assert o.label == "tomato"
+        assert [(s.label, s.relation) for s in o.states] == [("diced", ""),
+                                                             ("in", "[cutting board]")]
+        # a label with states typed already keeps them
+        await pilot.press("alt+i", *"toma", "escape", "tab", "tab", *"sliced")
+        await pilot.press("shift+tab", "shift+tab")
+        assert app.focused.path == ("in", 1, None, "label")
+        await pilot.press("ctrl+u", *"toma", "enter")
+        await settle(pilot)
+        assert [s.label for s in ed.draft.inputs[1].states] == ["sliced"]
