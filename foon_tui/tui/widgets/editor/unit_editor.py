@@ -251,6 +251,15 @@ start, end, outputs, first empty field. Relations are `[object]` or `{a,b}`.
 Diagnostics below the form are those `foon validate` gives this unit in the file.
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
+
+**Prediction from the universal FOON.** After the inputs, the motion list leads with the
+motions that universal units with these inputs use (`3 files with these inputs`; then
+these labels, then similar inputs). After the motion, the Outputs heading shows the
+proposal: **alt+h** fills every output row with it, states included (again: the next
+proposal), and the cursor goes to the first output's label (selected: type to replace
+it, Tab to keep it); it never replaces outputs you typed. A label taken from the list
+brings the states it has in at least half of its uses on that side (shown as
+`+ states`), into rows with nothing typed; the cursor stays in the label.
 """
 
     def __init__(self, *, source: CompletionSource | None = None,
