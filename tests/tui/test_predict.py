@@ -39,7 +39,7 @@ async def test_typed_inputs_put_their_motion_on_top_and_one_key_takes_the_output
         await new_unit_with_inputs(pilot, [("egg", "whole"), ("bowl", "empty")])
         await pilot.press("tab", "tab")  # the relation, then the motion
         assert app.focused.path == ("motion", "label")
-        await pilot.press("down")  # open the list
+        await pilot.press("ctrl+space")  # open the list
         await pilot.pause()
         counts = app.main_screen.completions.candidates("motions")[0]
         from foon_tui.annotate.completions import rank
