@@ -91,12 +91,17 @@ async def keystrokes(n: int) -> None:
     stamps: dict[str, float] = {}
     original = SuggestionList.show_for
 
+    def stamp() -> None:
+        stamps.setdefault("painted", time.perf_counter())
+        stamps.setdefault("cpu", time.process_time())
+
     def timed(self, *args, **kwargs):
         original(self, *args, **kwargs)
-        self.call_after_refresh(lambda: stamps.setdefault("painted", time.perf_counter()))
+        self.call_after_refresh(stamp)
 
     SuggestionList.show_for = timed
     painted: list[float] = []
+    cpu: list[float] = []
     firsts: set[str] = set()
     try:
         app = build(root, video=False)
@@ -117,17 +122,20 @@ async def keystrokes(n: int) -> None:
                     for k in (*word, *["backspace"] * len(word))]
             for i in range(n):
                 stamps.clear()
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 await pilot.press(keys[i % len(keys)])
-                while "painted" not in stamps:
+                while "cpu" not in stamps:
                     await asyncio.sleep(0.0005)
                 painted.append((stamps["painted"] - t0) * 1000)
+                cpu.append((stamps["cpu"] - c0) * 1000)
                 if box.visible and box.current():
                     firsts.add(box.current())
     finally:
         SuggestionList.show_for = original
     print(f"keystroke -> motion suggestions painted: {fig(painted)} ms over {n} keys  "
           f"[target median 30, p95 50]; tops seen: {', '.join(sorted(firsts))}")
+    print(f"  the same in CPU time of this process (the machine's other load left out): "
+          f"{fig(cpu)} ms")
 
 
 def main() -> int:

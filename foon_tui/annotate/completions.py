@@ -89,12 +89,14 @@ def lead_with(query: str, predicted: Iterable[str], items: list[str],
               limit: int = LIMIT) -> list[str]:
     """``items`` (as :func:`rank` gave them) led by the ``predicted`` ones that match
     ``query`` (a prediction for this very unit, e.g. the motions units with these inputs
-    use): by match quality, then in the prediction's order. Fuzzy matches do not lead."""
+    use): by match quality, then in the prediction's order. Only a word typed exactly
+    comes before them; fuzzy matches do not lead."""
     order = list(dict.fromkeys(predicted))
     q = query.strip().lower()
     lead = order if not q else [c for tier in _tiers(q, dict.fromkeys(order)) for c in tier]
-    taken = set(lead)
-    return [*lead, *(c for c in items if c not in taken)][:limit]
+    exact = [c for c in items if q and c.lower() == q and c not in lead]
+    taken = {*lead, *exact}
+    return [*exact, *lead, *(c for c in items if c not in taken)][:limit]
 
 
 def file_words(doc: Document | None, vocabulary: str) -> list[str]:

@@ -91,3 +91,16 @@ def test_nothing_before_the_workspace_is_loaded(tmp_path):
     c = Completions(s)
     assert c.candidates("labels") == ({}, [])
     assert c.candidates("goal") == ({}, [])
+
+
+def test_predicted_words_lead_when_they_match_but_not_over_an_exact_word():
+    from foon_tui.annotate.completions import lead_with
+
+    counts = {"cut": 50, "cut off ends": 2, "chop": 40, "slice": 30, "dice": 1}
+    predicted = ["dice", "cut off ends"]
+    assert lead_with("", predicted, rank("", counts))[:3] == ["dice", "cut off ends", "cut"]
+    # by match quality: a prefix before a substring
+    assert lead_with("c", predicted, rank("c", counts))[:3] == ["cut off ends", "dice", "cut"]
+    assert lead_with("di", predicted, rank("di", counts))[0] == "dice"
+    assert lead_with("cut", predicted, rank("cut", counts))[:2] == ["cut", "cut off ends"]
+    assert lead_with("slic", predicted, rank("slic", counts)) == ["slice"]  # none match
