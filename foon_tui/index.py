@@ -146,10 +146,35 @@ class UniversalIndex:
         return getattr(self, name)
 
     def extend(self, units: Iterable[FunctionalUnit]) -> None:
-        """Add many units (bulk load: the cyclic GC is paused, nothing here makes cycles)."""
+        """Add many units (bulk load: the cyclic GC is paused, nothing here makes cycles).
+
+        The same as :meth:`add` for each, without its result; a unit key is hashed
+        again by every dict it meets (tuples keep no hash), so each is looked up once.
+        """
+        if self._lookups is not None or self._pending is not None:
+            with paused_gc():
+                for u in units:
+                    self.add(u)
+            return
+        stored, provs, by_file = self._units, self._prov, self._by_file
+        n = 0
         with paused_gc():
             for u in units:
-                self.add(u)
+                n += 1
+                key = u.key
+                prov = provs.get(key)
+                if prov is None:
+                    stored[key] = u
+                    provs[key] = prov = {}
+                for p in u.provenance:
+                    if p not in prov:  # a dict used as an ordered set: O(1) for duplicates
+                        prov[p] = None
+                        if p.file is not None:
+                            files = by_file.get(p.file)
+                            if files is None:
+                                files = by_file[p.file] = {}
+                            files[key] = None
+        self.version += n
 
     # --- mutation ----------------------------------------------------------
     def add(self, unit: FunctionalUnit) -> AddResult:

@@ -330,10 +330,10 @@ class FunctionalUnit(Value):
     def key(self) -> UnitKey:
         k = self._key
         if k is None:
-            k = (
+            k = (  # an object's cached key read straight from its slot when it is there
                 self.motion.label if self.motion else "",
-                tuple(sorted([o.key for o in self.inputs])),
-                tuple(sorted([o.key for o in self.outputs])),
+                tuple(sorted([o._key or o.key for o in self.inputs])),
+                tuple(sorted([o._key or o.key for o in self.outputs])),
             )
             _set(self, "_key", k)
         return k
