@@ -193,7 +193,7 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
         spans = rows_below(f["spans"], 1 << 62)
         lines = f["text_lines"]
         if type(lines) is bool:  # the file's own lines (most files), or none
-            lines = file_lines(decoded(blob))[0] if lines else []
+            lines = decoded(blob) if lines else []  # split on first use
         else:
             lines = list(all_of(lines, str))
         if len(spans) != len(units) or not set(map(len, spans)) <= {2}:

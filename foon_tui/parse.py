@@ -12,6 +12,7 @@ separate units with ``//``.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -90,8 +91,19 @@ class ParseResult:
     subgraph: Subgraph
     diagnostics: list[Diagnostic]
     unit_spans: list[tuple[int, int]]  # (first, last) line of each unit, parallel to units
-    text_lines: list[str]  # the file's lines without line endings
+    # The file's lines without line endings (text_lines), or the text they are split
+    # from on first use: the fast reader and the parse cache never need them, and at a
+    # million units they are millions of strings.
+    _text: list[str] | str = field(repr=False, compare=False)
     _lines: list[UnitLines] | None = None
+
+    @property
+    def text_lines(self) -> list[str]:
+        """The file's lines without line endings."""
+        text = self._text
+        if type(text) is str:
+            text = self._text = file_lines(text)[0]
+        return text
 
     @property
     def lines(self) -> list[UnitLines]:
@@ -240,13 +252,17 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
         return scan(text, path, reading) or _Parser(text, path, reading).run()
 
 
-def file_lines(text: str) -> tuple[list[str], str, bool]:
-    """The lines the parser reads in ``text`` (without their endings), the file's newline
-    and whether its last line ends in one."""
+def newline_of(text: str) -> str:
     # CRLF only when every line ends so: in a file of mixed endings each line keeps
     # its own '\r', so the file still writes back byte for byte.
     crlf = text.count("\r\n")
-    newline = "\r\n" if crlf and crlf == text.count("\n") else "\n"
+    return "\r\n" if crlf and crlf == text.count("\n") else "\n"
+
+
+def file_lines(text: str) -> tuple[list[str], str, bool]:
+    """The lines the parser reads in ``text`` (without their endings), the file's newline
+    and whether its last line ends in one."""
+    newline = newline_of(text)
     final_newline = text.endswith("\n")
     body = text[:-1] if final_newline else text
     lines = body.split("\n")
@@ -266,7 +282,9 @@ def decoded(data: bytes) -> str:
 class _Parser:
     def __init__(self, text: str, path: str, reading: Reading | None = None) -> None:
         self.path = path
-        self.lines, self.newline, self.final_newline = file_lines(text)
+        self.text = text
+        self.newline = newline_of(text)
+        self.final_newline = text.endswith("\n")
         self.diags: list[Diagnostic] = []
         self.headers: list[Header] = []
         self.layout: list[str] = []
@@ -284,6 +302,11 @@ class _Parser:
         self._object_cache = _OBJECTS
         self._motion_cache = _MOTIONS
         self._reset_unit()
+
+    @functools.cached_property
+    def lines(self) -> list[str]:
+        """The file's lines (the full parser reads them; the fast reader does not)."""
+        return file_lines(self.text)[0]
 
     @property
     def reading(self) -> Reading:
@@ -416,7 +439,8 @@ class _Parser:
             final_newline=self.final_newline,
             provenance_comments=self.saw_prov,
         )
-        return ParseResult(self.path, sub, self.diags, self.unit_spans, self.lines)
+        return ParseResult(self.path, sub, self.diags, self.unit_spans,
+                           self.__dict__.get("lines", self.text))
 
     def _bad_kind(self, ln: int, raw: str, head: str) -> None:
         if head[:1] in ("O", "S", "M") and len(head) > 1:
@@ -639,7 +663,8 @@ class _Parser:
         return self._expect
 
     def _point(self, ln: int, col: int, text: str) -> TimePoint:
-        parsed = parse_time(text, self.reading)
+        # The reading only tells how a:b:c reads: other files never work it out.
+        parsed = parse_time(text, self.reading if text.count(":") == 2 else Reading.HUNDREDTHS)
         if parsed.error:
             if parsed.code == "FOON401":
                 parsed = parse_time(text, self.reading, self.expect())
