@@ -69,7 +69,25 @@ def add_common_options(p: argparse.ArgumentParser, default=None) -> None:
                    "or 256)")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_of(argv: list[str]) -> str | None:
+    """The command ``argv`` names, or None (none, an unknown one, or help asked first)."""
+    takes_value = False
+    for arg in argv:
+        if takes_value:
+            takes_value = False
+        elif arg in ("-h", "--help"):
+            return None
+        elif arg == "--max-input-mb":
+            takes_value = True
+        elif not arg.startswith("-"):
+            return arg if arg in COMMANDS else None
+    return None
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``argv`` naming a command, only that command's part of it (a
+    command's run never needs the others', and each costs an import and its options)."""
+    only = command_of(argv) if argv is not None else None
     parser = argparse.ArgumentParser(
         prog="foon",
         description="Build, validate, merge and search FOONs (functional object-oriented networks).",
@@ -79,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"foon-tui {__version__}")
     add_common_options(parser)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
+    for name in COMMANDS if only is None else (only,):
         try:
             module = importlib.import_module(f"foon_tui.cli.commands.{name}")
         except ModuleNotFoundError as exc:
@@ -122,7 +140,7 @@ def run() -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    parser = build_parser(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

@@ -31,6 +31,22 @@ def test_each_subcommand_help_shows_examples(name, capsys):
     assert "examples:" in capsys.readouterr().out
 
 
+def _commands(parser) -> set[str]:
+    return set(next(a for a in parser._actions if a.dest == "command").choices)
+
+
+@pytest.mark.parametrize("argv, built", [
+    (["merge", "a.txt", "-o", "b.txt"], {"merge"}),
+    (["--max-input-mb", "3", "--debug", "search", "--foon", "x"], {"search"}),
+    (["--max-input-mb", "search"], set(COMMANDS)),  # 'search' is the option's value
+    (["--help", "merge"], set(COMMANDS)),
+    (["bogus", "merge"], set(COMMANDS)),  # argparse names the valid choices
+    ([], set(COMMANDS)),
+])
+def test_a_command_builds_only_its_own_parser(argv, built):
+    assert _commands(build_parser(argv)) == built & _commands(build_parser())
+
+
 def test_no_command_prints_help_and_exits_2(capsys):
     assert main([]) == 2
     assert "usage: foon" in capsys.readouterr().out
