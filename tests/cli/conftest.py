@@ -7,7 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from tests.cli.test_search_cli import FOON, KITCHEN
+from tests.helpers.fixtures import fixture_json, foon_text
+
+FOON = foon_text("soup-universal.txt")
+KITCHEN = fixture_json("foon/soup-kitchen.json")
 
 
 @pytest.fixture()

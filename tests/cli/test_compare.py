@@ -8,9 +8,11 @@ import json
 from pathlib import Path
 
 import pytest
-from tests.search.test_algorithms import SOUP
 
 from foon_tui.cli.dispatch import main
+from tests.helpers.fixtures import foon_text
+
+SOUP = foon_text("soup.txt")
 
 KITCHEN = [
     {"label": "broth", "states": ["cold"], "ingredients": [], "container": "pot"},

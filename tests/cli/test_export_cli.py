@@ -10,7 +10,9 @@ import pddl
 import pytest
 
 from foon_tui.cli.dispatch import main
-from tests.export.samples import SALAD, write
+from tests.helpers.fixtures import foon_text, write
+
+SALAD = foon_text("salad-indexed.txt")
 from tests.helpers.binaries import require_binary
 
 

@@ -14,9 +14,10 @@ import yaml
 
 from foon_tui import paths
 from foon_tui.cli.hook import checked, files_of, main, split_args
+from tests.helpers.fixtures import foon_text
 
 REPO = Path(__file__).resolve().parents[2]
-GOOD = "O1\tbowl\t0\nS1\tempty\nM1\tpour\t0:01\t0:05\nO1\tbowl\t0\nS2\tfull\n//\n"
+GOOD = foon_text("one-unit.txt")
 BAD = GOOD.replace("0:01\t0:05", "0:09\t0:05")
 
 

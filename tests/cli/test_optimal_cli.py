@@ -10,7 +10,11 @@ from pathlib import Path
 import pytest
 
 from foon_tui.cli.dispatch import main
-from tests.cli.test_search_cli import KITCHEN, SOUP
+from tests.helpers.fixtures import SOUP_GOAL, fixture_json
+
+SOUP = SOUP_GOAL
+
+KITCHEN = fixture_json("foon/soup-kitchen.json")
 
 
 def run(capsys, foon_dir, *argv) -> tuple[int, str, str]:

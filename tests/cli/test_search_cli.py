@@ -11,72 +11,17 @@ import pytest
 from foon_tui.bundled import default_table
 from foon_tui.cli.dispatch import main
 from foon_tui.parse import parse_text
+from tests.helpers.fixtures import SOUP_GOAL, fixture_json, foon_text
 
-FOON = """\
-# Source:\thand-written
-//
-O\tbroth
-S\thot
-S\tin\t[pot]
-M\tboil
-O\tsoup
-S\tcooked
-S\tin\t[pot]
-//
-O\tbroth
-S\tcold
-S\tin\t[pot]
-O\tstove
-S\ton
-M\theat
-O\tbroth
-S\thot
-S\tin\t[pot]
-//
-O\tstove
-S\toff
-M\tturn on
-O\tstove
-S\ton
-//
-O\tsoup
-S\tcooked
-S\tin\t[pot]
-O\tladle
-M\tpour
-O\tsoup
-S\tcooked
-S\tin\t[bowl]
-//
-O\tcarrot
-S\tchopped
-M\tboil
-O\tsoup
-S\tcooked
-S\tcontains\t{carrot}
-S\tin\t[pot]
-//
-O\tstove
-S\ton
-O\tkettle
-M\tbrew
-O\ttea
-S\tbrewed
-//
-"""
-KITCHEN = [
-    {"label": "broth", "states": ["cold"], "ingredients": [], "container": "pot"},
-    {"label": "stove", "states": ["off"], "ingredients": [], "container": None},
-    {"label": "ladle", "states": [], "ingredients": [], "container": None},
-    {"label": "kettle", "states": [], "ingredients": [], "container": None},
-]
+FOON = foon_text("soup-universal.txt")
+KITCHEN = fixture_json("foon/soup-kitchen.json")
 CONTRACT = {"goal", "algorithm", "found", "executable", "units", "unit_count", "depth",
             "average_success_rate", "expanded", "missing", "objective", "optimal",
             "objective_value", "lower_bound", "gap", "first_seconds", "extra_items", "blocked_by",
             "seconds"}
 UNIT_KEYS = {"motion", "success_rate", "inputs", "outputs", "source"}
 OBJ_KEYS = {"label", "states", "ingredients", "container"}
-SOUP = ["--goal", "soup", "--state", "cooked", "--container", "pot"]
+SOUP = SOUP_GOAL
 
 
 def run(capsys, *argv) -> tuple[int, str, str]:

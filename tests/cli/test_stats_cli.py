@@ -7,7 +7,9 @@ import io
 import json
 
 from foon_tui.cli.dispatch import main
-from tests.core.test_stats import TIMED
+from tests.helpers.fixtures import foon_text
+
+TIMED = foon_text("timed.txt")
 
 MARKUP = TIMED.replace("egg", "[bold red]egg[/]")
 

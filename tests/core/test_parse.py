@@ -7,6 +7,7 @@ import pytest
 from foon_tui.parse import parse_bytes, parse_text, read_file
 from foon_tui.times import Reading
 from foon_tui.write import write_text
+from tests.helpers.fixtures import foon_text
 
 
 def parse(text: str):
@@ -17,7 +18,7 @@ def places(result) -> list[tuple[int, int, str]]:
     return sorted((d.line, d.col, d.code) for d in result.diagnostics)
 
 
-UNIT = "O1\tbowl\t0\nS1\tempty\nM1\tpour\t0:01\t0:05\nO1\tbowl\t0\nS2\tfull\n//\n"
+UNIT = foon_text("one-unit.txt")
 
 
 # --- layout quirks -------------------------------------------------------------

@@ -11,6 +11,7 @@ from foon_tui.files import load
 from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.stats import centrality, compute, coverage, object_projection
+from tests.helpers.fixtures import foon_text
 
 # dough raw -> kneaded -> risen -> (with sifted flour) raw again: a 3-cycle A->B->C->A
 # fed by D (the flour).
@@ -91,34 +92,7 @@ def test_ranking_is_best_first_and_top_cuts():
     assert [e["object"] for e in got["degree"]] == [A, B]  # ties by name: kneaded < risen
 
 
-TIMED = """\
-# Source:\thttps://example.org/v.mp4
-//
-O1\tegg\t1
-S1\twhole
-M1\tcrack\t0:10\t0:20
-O1\tegg\t1
-S2\tcracked
-//
-O1\tegg\t1
-S2\tcracked
-M2\tbeat\t0:15\t0:25
-O1\tegg\t1
-S3\tbeaten
-//
-O1\tegg\t1
-S3\tbeaten
-M3\tfry\t1:00\t1:30
-O1\tegg\t1
-S4\tfried
-//
-O1\tegg\t1
-S4\tfried
-M4\tserve\tAssumed
-O1\tegg\t1
-S5\tserved
-//
-"""
+TIMED = foon_text("timed.txt")
 
 
 def test_coverage_union_gaps_overlaps(tmp_path):

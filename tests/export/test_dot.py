@@ -12,7 +12,9 @@ from foon_tui.export.dot import to_dot
 from foon_tui.export.graph import build
 from foon_tui.export.render import render
 from foon_tui.parse import parse_text
-from tests.export.samples import SALAD, write
+from tests.helpers.fixtures import foon_text, write
+
+SALAD = foon_text("salad-indexed.txt")
 from tests.helpers.binaries import require_binary
 
 SVG = "{http://www.w3.org/2000/svg}"

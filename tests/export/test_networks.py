@@ -12,7 +12,9 @@ from foon_tui.export.graph import build
 from foon_tui.export.networks import to_graphml, to_json_graph
 from foon_tui.files import load
 from foon_tui.parse import parse_text
-from tests.export.samples import SALAD
+from tests.helpers.fixtures import foon_text
+
+SALAD = foon_text("salad-indexed.txt")
 
 
 def _expected(g):

@@ -30,6 +30,7 @@ from foon_tui.search.identity import Identity, item_identity
 from foon_tui.search.result import Obj
 from foon_tui.tables import load_object_list, load_utensils
 from tests.helpers.checker import check_tree, foon_units, obj_key
+from tests.helpers.fixtures import foon_text
 
 NAME = re.compile(r"^[a-z][-_a-z0-9]*$")
 
@@ -127,44 +128,7 @@ def minimal_units(universal: dict, kitchen: set, goal: tuple, utensils: set,
 
 # A FOON where breadth-first search takes a long route (the first producer listed) and a
 # shorter one exists: the planner must find the short one.
-DETOUR = """\
-//
-O\tflour
-S\tin\t[bag]
-M\tsift
-O\tflour
-S\tsifted
-//
-O\tflour
-S\tsifted
-M\tweigh
-O\tflour
-S\tweighed
-//
-O\tflour
-S\tweighed
-O\tbowl
-M\tpour
-O\tbowl
-S\tcontains\t{flour}
-//
-O\tflour
-S\tin\t[bag]
-O\tbowl
-M\tpour
-O\tbowl
-S\tcontains\t{flour}
-//
-O\tbowl
-S\tcontains\t{flour}
-O\twater
-S\tin\t[jug]
-M\tmix
-O\tdough
-S\tmixed
-S\tin\t[bowl]
-//
-"""
+DETOUR = foon_text("detour.txt")
 
 def _kitchen(items):
     from foon_tui.model import KitchenItem

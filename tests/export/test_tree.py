@@ -7,7 +7,9 @@ from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.search import search
 from foon_tui.search.identity import Identity
-from tests.export.test_pddl import DETOUR
+from tests.helpers.fixtures import foon_text
+
+DETOUR = foon_text("detour.txt")
 
 
 def _units():

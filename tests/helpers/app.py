@@ -47,3 +47,19 @@ async def until(pilot, predicate, what: str, timeout: float = 10.0) -> None:
         if time.monotonic() > deadline:
             raise AssertionError(f"timed out waiting for {what}")
         await pilot.pause(0.02)
+
+
+async def type_in(pilot, path: tuple, text: str) -> None:
+    """Focus an editor field and put ``text`` in it, as a paste would (the same
+    Input.Changed path as typing, without a round trip per character)."""
+    field = pilot.app.main_screen.editor._field(path)
+    assert field is not None, path
+    field.focus()
+    await pilot.press("ctrl+u")
+    field.insert_text_at_cursor(text)
+    await pilot.pause()
+
+
+def notices(app) -> list[str]:
+    """The texts of the notifications the app has shown."""
+    return [str(n.message) for n in app._notifications]

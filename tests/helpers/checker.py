@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from collections import Counter
 
-from foon_tui.parse import parse_text
 
 INF = float("inf")
 

@@ -12,6 +12,7 @@ from foon_tui.index import UniversalIndex
 from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, search
+from tests.helpers.fixtures import foon_text
 
 
 def units_of(text: str):
@@ -112,42 +113,7 @@ def test_unknown_rates_rank_below_known_ones_and_are_not_averaged():
 
 
 # --- IDS finds a shallower tree than BFS --------------------------------------------------
-SOUP = """\
-//
-O\tbroth
-S\thot
-S\tin\t[pot]
-M\tboil
-O\tsoup
-S\tcooked
-S\tin\t[pot]
-//
-O\tbroth
-S\tcold
-S\tin\t[pot]
-O\tstove
-S\ton
-M\theat
-O\tbroth
-S\thot
-S\tin\t[pot]
-//
-O\tstove
-S\toff
-M\tturn on
-O\tstove
-S\ton
-//
-O\tstock
-S\tready
-O\tpot
-S\tempty
-M\tsimmer
-O\tsoup
-S\tcooked
-S\tin\t[pot]
-//
-"""
+SOUP = foon_text("soup.txt")
 SOUP_KITCHEN = [obj("broth", "cold", container="pot"), obj("stove", "off"),
                 obj("stock", "ready"), obj("pot", "empty")]
 SOUP_GOAL = obj("soup", "cooked", container="pot")
@@ -302,27 +268,7 @@ def test_ids_refuses_a_candidate_whose_inputs_need_an_ancestor():
 
 
 # --- the utensil exception ------------------------------------------------------------
-SALTED = """\
-//
-O\tbowl
-S\tcontains\t{salt}
-O\tsalt
-S\tin\t[bowl]
-O\tpot
-S\tempty
-M\tpour
-O\tpot
-S\tcontains\t{salt}
-//
-O\tbowl
-S\tcontains\t{salt,pepper}
-O\tpot
-S\tempty
-M\tshake
-O\tpot
-S\tcontains\t{pepper,salt}
-//
-"""
+SALTED = foon_text("salted.txt")
 SALTED_KITCHEN = [obj("salt", container="bowl"), obj("pot", "empty")]
 
 

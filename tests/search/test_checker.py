@@ -11,31 +11,12 @@ from __future__ import annotations
 
 import pytest
 
-from tests.helpers.checker import check_order, check_tree, foon_units, min_depths, obj_key
+from tests.helpers.checker import check_tree, foon_units, min_depths, obj_key
 from foon_tui.parse import parse_text
+from tests.helpers.fixtures import foon_text
 
 
-FOON = """\
-//
-O\tbowl
-S\tcontains\t{salt}
-O\tsalt
-S\tin\t[bowl]
-O\tpot
-S\tempty
-M\tpour
-O\tpot
-S\tcontains\t{salt}
-//
-O\tpot
-S\tcontains\t{salt}
-O\tspoon
-M\tstir
-O\tpot
-S\tstirred
-S\tcontains\t{salt}
-//
-"""
+FOON = foon_text("salted-stirred.txt")
 
 
 def _obj(label, states=(), ingredients=(), container=None) -> dict:

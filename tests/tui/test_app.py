@@ -6,7 +6,7 @@ import json
 import os
 
 import pytest
-from tests.helpers.app import build, demo_copy, settle, until
+from tests.helpers.app import build, demo_copy, notices, settle, type_in, until
 
 from foon_tui.parse import read_file
 from foon_tui.validate import validate
@@ -31,17 +31,6 @@ async def open_file(pilot, name: str) -> None:
     await pilot.press(*name, "enter")
     await settle(pilot)
     assert name in pilot.app.main_screen.doc.display
-
-
-async def type_in(pilot, path: tuple, text: str) -> None:
-    """Focus an editor field and put ``text`` in it, as a paste would (the same
-    Input.Changed path as typing, without a round trip per character)."""
-    field = pilot.app.main_screen.editor._field(path)
-    assert field is not None, path
-    field.focus()
-    await pilot.press("ctrl+u")
-    field.insert_text_at_cursor(text)
-    await pilot.pause()
 
 
 async def chain_garnish(pilot) -> None:
@@ -628,10 +617,6 @@ async def test_palette_runs_actions_by_name(tmp_path):
         await pilot.press("enter")
         await settle(pilot)
         assert app.main_screen.doc.display == EGGS
-
-
-def notices(app) -> list[str]:
-    return [str(n.message) for n in app._notifications]
 
 
 async def test_a_second_instance_is_warned_and_both_journals_are_restored(tmp_path):

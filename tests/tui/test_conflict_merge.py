@@ -11,8 +11,7 @@ from pathlib import Path
 from rich.text import Text
 
 from foon_tui.tui.screens.conflict import ConflictDialog
-from tests.helpers.app import build, demo_copy, settle, until
-from tests.tui.test_app import type_in
+from tests.helpers.app import build, demo_copy, settle, type_in, until
 
 TEA = "subgraphs/green_tea.txt"
 

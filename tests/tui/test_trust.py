@@ -15,7 +15,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import build, demo_copy, settle, until
+from tests.helpers.app import build, demo_copy, notices, settle, until
 from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.tui.widgets.video.pane import VideoPane
@@ -46,8 +46,7 @@ def clone(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     return dest
 
 
-def notices(app) -> list[str]:
-    return [str(n.message) for n in app._notifications]
+
 
 
 def untouched(clone: Path) -> bool:

@@ -12,9 +12,8 @@ import pytest
 
 from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane, VideoStatus
-from tests.helpers.app import build, demo_copy, settle, until
+from tests.helpers.app import build, demo_copy, settle, type_in, until
 from tests.helpers.binaries import make_clip, require_binary
-from tests.tui.test_app import type_in
 
 pytestmark = pytest.mark.mpv
 

@@ -14,19 +14,19 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from tests.helpers.app import notices, until
 from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.video import FieldsTarget, loaded, press
 from textual.app import App, ComposeResult
 from textual.widgets import Input, Static
 
 from foon_tui.tui.keymap import bindings
-from foon_tui.video.marking import MarkRefused
 from foon_tui.annotate.trust import PlayerLaunch
 from foon_tui.video.mpv.process import MpvProcess, make_private_dir
-from foon_tui.times import Reading, TimeFormat
+from foon_tui.times import TimeFormat
 from foon_tui.annotate.config import VideoSection
 from foon_tui.video.controller import find_timelog, find_video, source_candidates
 from foon_tui.tui.widgets.video.actions import VideoActions
@@ -36,36 +36,6 @@ from foon_tui.tui.widgets.video.timelog_view import TimelogView
 
 TIMEOUT = 10.0  # only guards against hangs
 FRAME = 1 / 25
-
-
-class FieldsTarget:
-    """Marks go to two Inputs, standing in for the unit editor."""
-
-    def __init__(self, app: Host, fmt: TimeFormat) -> None:
-        self.app = app
-        self.fmt = fmt
-        self.read_only = False
-
-    def times(self) -> tuple[str, str]:
-        return (self.app.query_one("#start", Input).value,
-                self.app.query_one("#end", Input).value)
-
-    def set_time(self, which: str, text: str) -> None:
-        if self.read_only:
-            raise MarkRefused("the file is read-only")
-        self.app.query_one(f"#{which}", Input).value = text
-
-    def time_format(self) -> TimeFormat:
-        return self.fmt
-
-    def time_reading(self) -> Reading:
-        return Reading.HOURS if self.fmt is TimeFormat.HMMSS else Reading.HUNDREDTHS
-
-    def describe(self) -> str:
-        return "unit 1 (pour)"
-
-    def unit_number(self) -> int | None:
-        return None
 
 
 class Host(VideoActions, App):
@@ -117,22 +87,6 @@ def workspace(tmp_path: Path, clip: Path) -> Path:
     return tmp_path
 
 
-async def until(pilot, predicate: Callable[[], object], what: str = "condition") -> None:
-    deadline = time.monotonic() + TIMEOUT
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        await pilot.pause(0.02)
-
-
-async def press(pilot, pane: VideoPane, *keys: str) -> None:
-    """Press ``keys`` one by one, each time waiting for the commands they sent."""
-    for key in keys:
-        await pilot.press(key)
-        await pilot.pause()
-        await pane.wait_idle()
-
-
 # Keys after which mpv seeks: done when it reports "playback-restart".
 SEEKING = {"alt+j", "alt+l", "alt+shift+j", "alt+shift+l", "alt+left", "alt+right", "alt+g",
            "alt+y"}
@@ -156,20 +110,11 @@ async def settle(pilot, pane: VideoPane, *keys: str) -> float:
     return position
 
 
-async def loaded(pilot, pane: VideoPane) -> None:
-    await until(pilot, lambda: pane.state.connected and pane.state.loaded
-                and pane.state.duration and pane.state.time_pos is not None, "the clip to load")
-
-
 def status(app: App) -> str:
     """The pane's clock line and, under it, its message (if any)."""
     message = app.query_one("#video-message", Static)
     shown = str(app.query_one("#video-status", Static).render())
     return shown + ("\n" + str(message.render()) if message.display else "")
-
-
-def notes(app: App) -> list[str]:
-    return [str(n.message) for n in app._notifications]
 
 
 @pytest.mark.mpv
@@ -241,7 +186,7 @@ async def test_marks_work_inside_an_input_in_the_files_syntax(workspace: Path) -
         await settle(pilot, pane, "alt+shift+j")
         await settle(pilot, pane, "alt+e")
         assert end.value == "0:04:79"
-        assert any("would come before the start 0:02:75" in n for n in notes(app))
+        assert any("would come before the start 0:02:75" in n for n in notices(app))
         # Each mark went to the marks log beside the video, which the log pane follows.
         marks = workspace / "videos" / "clip.marks.tsv"
         lines = marks.read_text().splitlines()
@@ -265,7 +210,7 @@ async def test_read_only_target_refuses_marks(workspace: Path) -> None:
         app.target.read_only = True
         await settle(pilot, pane, "alt+l", "alt+w")
         assert app.query_one("#start", Input).value == ""
-        assert "the file is read-only" in notes(app)
+        assert "the file is read-only" in notices(app)
         assert not (workspace / "videos" / "clip.marks.tsv").exists()
 
 
@@ -276,7 +221,7 @@ async def test_go_to_the_units_start_and_play_its_span(workspace: Path) -> None:
         pane = app.query_one(VideoPane)
         await loaded(pilot, pane)
         await press(pilot, pane, "alt+g")
-        assert any("no start time" in n for n in notes(app))
+        assert any("no start time" in n for n in notices(app))
         app.query_one("#start", Input).value = "0:02"
         app.query_one("#end", Input).value = "0:03"
         assert await settle(pilot, pane, "alt+g") == pytest.approx(2.0, abs=FRAME)
@@ -390,7 +335,7 @@ async def test_without_mpv_the_pane_says_how_to_install_it(tmp_path: Path) -> No
         await pilot.press("alt+w")
         await pilot.pause()
         await pane.wait_idle()
-        assert any("mpv is not installed" in n for n in notes(app))
+        assert any("mpv is not installed" in n for n in notices(app))
         await pilot.press("1", ":", "0", "5")  # typing times still works
         assert start.value == "1:05"
 

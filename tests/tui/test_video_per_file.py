@@ -7,8 +7,9 @@ import os
 from pathlib import Path
 
 import pytest
+from tests.helpers.app import notices, until
 from tests.helpers.binaries import make_clip, require_binary
-from tests.tui.test_video_pane import FieldsTarget, loaded, notes, press, until
+from tests.helpers.video import FieldsTarget, loaded, press
 from textual.app import App, ComposeResult
 from textual.widgets import Input
 
@@ -73,11 +74,11 @@ async def test_a_file_without_a_video_unloads_it_and_refuses_marks(workspace: Pa
         pane.show_for(bean, [URL])
         await until(pilot, lambda: pane.state.loaded is None, "the video to be unloaded")
         assert await pane.controller.client.get_property_or_none("path") is None
-        assert any("0005-chipotle-bean_sandwich.txt has no video" in n for n in notes(app))
+        assert any("0005-chipotle-bean_sandwich.txt has no video" in n for n in notices(app))
         app.query_one("#start", Input).value = ""
         await press(pilot, pane, "alt+w")
         assert app.query_one("#start", Input).value == ""  # refused: nothing written
-        assert sum("has no video" in n for n in notes(app)) >= 2
+        assert sum("has no video" in n for n in notices(app)) >= 2
         assert len(load_plain(marks_path_for(workspace / "videos" / "sandwich.mp4"))) == 1
 
 

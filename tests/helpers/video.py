@@ -1,0 +1,56 @@
+"""Helpers of the video pane's Pilot tests: a stand-in mark target, keys that wait for
+the commands they sent, and waiting for a clip to load."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from textual.widgets import Input
+
+from foon_tui.times import Reading, TimeFormat
+from foon_tui.tui.widgets.video.pane import VideoPane
+from foon_tui.video.marking import MarkRefused
+from tests.helpers.app import until
+
+
+class FieldsTarget:
+    """Marks go to two Inputs, standing in for the unit editor."""
+
+    def __init__(self, app: Any, fmt: TimeFormat) -> None:
+        self.app = app
+        self.fmt = fmt
+        self.read_only = False
+
+    def times(self) -> tuple[str, str]:
+        return (self.app.query_one("#start", Input).value,
+                self.app.query_one("#end", Input).value)
+
+    def set_time(self, which: str, text: str) -> None:
+        if self.read_only:
+            raise MarkRefused("the file is read-only")
+        self.app.query_one(f"#{which}", Input).value = text
+
+    def time_format(self) -> TimeFormat:
+        return self.fmt
+
+    def time_reading(self) -> Reading:
+        return Reading.HOURS if self.fmt is TimeFormat.HMMSS else Reading.HUNDREDTHS
+
+    def describe(self) -> str:
+        return "unit 1 (pour)"
+
+    def unit_number(self) -> int | None:
+        return None
+
+
+async def press(pilot, pane: VideoPane, *keys: str) -> None:
+    """Press ``keys`` one by one, each time waiting for the commands they sent."""
+    for key in keys:
+        await pilot.press(key)
+        await pilot.pause()
+        await pane.wait_idle()
+
+
+async def loaded(pilot, pane: VideoPane) -> None:
+    await until(pilot, lambda: pane.state.connected and pane.state.loaded
+                and pane.state.duration and pane.state.time_pos is not None, "the clip to load")
