@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
+
+from rich.text import Text
 
 from foon_tui.annotate.workspace import data_dir, open_workspace
 from foon_tui.tui.app import FoonApp, make_app
@@ -63,3 +66,18 @@ async def type_in(pilot, path: tuple, text: str) -> None:
 def notices(app) -> list[str]:
     """The texts of the notifications the app has shown."""
     return [str(n.message) for n in app._notifications]
+
+
+def rich_text(renderable) -> str:
+    """What a Rich renderable prints, as plain text."""
+    from rich.console import Console
+
+    console = Console(width=160, record=True, file=open(os.devnull, "w"))  # noqa: SIM115
+    console.print(renderable)
+    return console.export_text()
+
+
+def shown(widget) -> str:
+    """The plain text a widget renders."""
+    content = widget.render()
+    return content.plain if isinstance(content, Text) else str(content)

@@ -6,7 +6,7 @@ import json
 import os
 
 import pytest
-from tests.helpers.app import build, demo_copy, notices, settle, type_in, until
+from tests.helpers.app import build, demo_copy, notices, rich_text, settle, type_in, until
 
 from foon_tui.parse import read_file
 from foon_tui.validate import validate
@@ -15,14 +15,6 @@ from foon_tui.write import write_text
 pytestmark = pytest.mark.asyncio
 
 EGGS = "subgraphs/scrambled_eggs.txt"
-
-
-def rich_text(renderable) -> str:
-    from rich.console import Console
-
-    console = Console(width=160, record=True, file=open(os.devnull, "w"))  # noqa: SIM115
-    console.print(renderable)
-    return console.export_text()
 
 
 async def open_file(pilot, name: str) -> None:

@@ -8,17 +8,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rich.text import Text
 
 from foon_tui.tui.screens.conflict import ConflictDialog
-from tests.helpers.app import build, demo_copy, settle, type_in, until
+from tests.helpers.app import build, demo_copy, settle, shown, type_in, until
 
 TEA = "subgraphs/green_tea.txt"
-
-
-def shown(widget) -> str:
-    content = widget.render()
-    return content.plain if isinstance(content, Text) else str(content)
 
 
 async def conflict(pilot, root: Path, theirs: bytes, unit: int, end: str) -> ConflictDialog:

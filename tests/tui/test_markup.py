@@ -12,15 +12,11 @@ from pathlib import Path
 import pytest
 from textual.widgets._toast import Toast
 
-from tests.helpers.app import build, demo_copy, settle
+from tests.helpers.app import build, demo_copy, settle, shown
 
 pytestmark = pytest.mark.asyncio
 
 FIXTURE = Path(__file__).parents[1] / "fixtures" / "hostile" / "markup_motion.txt"
-
-
-def shown(widget) -> str:
-    return str(widget.render())
 
 
 async def test_labels_with_markup_open_and_show_literally(tmp_path):

@@ -6,8 +6,7 @@ from pathlib import Path
 
 from textual.widgets import Select
 
-from tests.helpers.app import build, demo_copy, settle, until
-from tests.tui.test_conflict_merge import shown
+from tests.helpers.app import build, demo_copy, settle, shown, until
 
 EGGS = "egg (scrambled; in plate)"
 

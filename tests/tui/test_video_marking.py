@@ -201,7 +201,7 @@ async def test_help_palette_and_hiding_the_pane(workspace: Path) -> None:
         assert {"Video: Mark start", "Video: Mark end", "Video: Play/pause"} <= titles
         await pilot.press("f1")
         await pilot.pause()
-        from tests.tui.test_app import rich_text
+        from tests.helpers.app import rich_text
 
         table = rich_text(app.screen.query_one("#help-keys").content)
         assert "video-mark-start" in table and "alt+w" in table
