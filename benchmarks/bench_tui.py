@@ -85,9 +85,9 @@ def first_paint(root: Path, runs: int) -> None:
 
 
 async def keystrokes(root: Path, n: int) -> None:
+    from foon_tui.annotate.workspace import open_workspace
     from foon_tui.tui.app import make_app
     from foon_tui.tui.widgets.editor.unit_editor import UnitEditor
-    from foon_tui.annotate.workspace import open_workspace
 
     app = make_app(open_workspace(root), cursor_blink=False, watch_interval=None)
     stamps: dict[str, float] = {}

@@ -30,9 +30,9 @@ from textual.widgets import Input
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from foon_tui.tui.keymap import bindings
-from foon_tui.times import Reading, TimeFormat
 from foon_tui.annotate.config import VideoSection
+from foon_tui.times import Reading, TimeFormat
+from foon_tui.tui.keymap import bindings
 from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO
 from foon_tui.tui.widgets.video.pane import VideoPane

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from tests.helpers.layering import imports, violations
 
 PACKAGE = Path(__file__).resolve().parents[1] / "foon_tui"

@@ -14,6 +14,7 @@ from __future__ import annotations
 import difflib
 from dataclasses import dataclass
 from pathlib import Path
+
 from merge3 import Merge3
 
 from ..errors import os_reason

@@ -31,17 +31,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from ..annotate.config import VideoSection
-from .mpv.ipc import MpvClient, MpvError
-from .mpv.process import (
-    INSTALL_HINT,
-    MpvNotInstalled,
-    MpvProcess,
-    MpvStartError,
-    check_socket_path,
-    find_mpv,
-    make_private_dir,
-    remove_stale_private_dirs,
-)
+from ..annotate.trust import PlayerLaunch
 from .locate import (  # re-exported: the video pane imports them from here
     LOG_SUFFIXES_BESIDE,
     LOG_SUFFIXES_IN_LOG_DIRS,
@@ -54,8 +44,18 @@ from .locate import (  # re-exported: the video pane imports them from here
     list_videos,
     source_candidates,
 )
-from ..annotate.trust import PlayerLaunch
 from .marking import MarkRefused
+from .mpv.ipc import MpvClient, MpvError
+from .mpv.process import (
+    INSTALL_HINT,
+    MpvNotInstalled,
+    MpvProcess,
+    MpvStartError,
+    check_socket_path,
+    find_mpv,
+    make_private_dir,
+    remove_stale_private_dirs,
+)
 from .shuttle import Key, ShuttleState, press
 
 log = logging.getLogger(__name__)

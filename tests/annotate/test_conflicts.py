@@ -13,8 +13,8 @@ from foon_tui.annotate.conflicts import (
     merge_texts,
     three_way,
 )
-from foon_tui.annotate.private import PrivateError
 from foon_tui.annotate.document import ConflictError, Document, conflict_copy_path
+from foon_tui.annotate.private import PrivateError
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import init_workspace, open_workspace
 from foon_tui.parse import parse_text

@@ -6,7 +6,6 @@ from __future__ import annotations
 import os
 
 import pytest
-from tests.helpers.app import demo_copy
 
 from foon_tui.annotate.document import (
     ConflictError,
@@ -18,10 +17,11 @@ from foon_tui.annotate.document import (
     conflict_copy_path,
 )
 from foon_tui.annotate.editing import draft_from_unit
-from foon_tui.parse import parse_text
 from foon_tui.annotate.session import Session
-from foon_tui.validate import validate
 from foon_tui.annotate.workspace import open_workspace
+from foon_tui.parse import parse_text
+from foon_tui.validate import validate
+from tests.helpers.app import demo_copy
 
 
 def test_save_after_editing_one_unit_leaves_every_other_line_byte_identical(foon111, tmp_path):

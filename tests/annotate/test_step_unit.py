@@ -6,11 +6,11 @@ import json
 from pathlib import Path
 
 import pytest
-from tests.helpers.sandwich import BASE, GOAL, KITCHEN, RECIPE
 
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.step_unit import StepNotFound, step_unit
 from foon_tui.annotate.workspace import open_workspace
+from tests.helpers.sandwich import BASE, GOAL, KITCHEN, RECIPE
 
 
 @pytest.fixture

@@ -8,7 +8,6 @@ import stat
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import demo_copy
 
 from foon_tui.annotate.trust import (
     PlayerLaunch,
@@ -18,6 +17,7 @@ from foon_tui.annotate.trust import (
     user_config_path,
 )
 from foon_tui.annotate.workspace import open_workspace
+from tests.helpers.app import demo_copy
 
 HOSTILE = Path(__file__).parents[1] / "fixtures" / "hostile" / "workspace-runs-code"
 

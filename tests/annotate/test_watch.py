@@ -8,11 +8,11 @@ import threading
 from pathlib import Path
 
 import pytest
-from tests.helpers.sandwich import BASE, KITCHEN, RECIPE
 
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.watch import ChangeSet, WorkspaceWatcher, relevant
 from foon_tui.annotate.workspace import init_workspace, open_workspace
+from tests.helpers.sandwich import BASE, KITCHEN, RECIPE
 
 TIMEOUT = 20.0
 SUB = "subgraphs/0200-cheese_sandwich.txt"

@@ -2,16 +2,11 @@
 
 from __future__ import annotations
 
-import json
 import tomllib
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import demo_copy
 
-from foon_tui.bundled import default_table
-from foon_tui.cli.dispatch import main
-from foon_tui.tui.keymap import GROUPS, check_keymap
 from foon_tui.annotate.config import Config, ConfigError, config_template, parse_config
 from foon_tui.annotate.workspace import (
     WorkspaceError,
@@ -21,6 +16,10 @@ from foon_tui.annotate.workspace import (
     is_workspace,
     open_workspace,
 )
+from foon_tui.bundled import default_table
+from foon_tui.cli.dispatch import main
+from foon_tui.tui.keymap import GROUPS, check_keymap
+from tests.helpers.app import demo_copy
 
 
 def test_template_documents_every_setting_with_its_default():

@@ -6,7 +6,6 @@ import json
 
 import pytest
 
-from foon_tui.diagnostics import Diagnostic
 from foon_tui.cli.report import (
     SelectionError,
     exit_code,
@@ -18,6 +17,7 @@ from foon_tui.cli.report import (
     select,
     summary,
 )
+from foon_tui.diagnostics import Diagnostic
 
 ERR = Diagnostic(path="a.txt", line=3, col=14, code="FOON402",
                  message="end 0:05 is before start 0:09; fix whichever time is wrong")

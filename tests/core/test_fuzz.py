@@ -13,8 +13,8 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from tests.helpers.mutate import KINDS, PAYLOADS, Mutation, apply
 from tests.helpers.fuzzcheck import check_case
+from tests.helpers.mutate import KINDS, PAYLOADS, Mutation, apply
 
 REPO = Path(__file__).resolve().parents[2]
 SEEDS = sorted((REPO / "data" / "demo").rglob("*.txt"))

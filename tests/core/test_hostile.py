@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pytest
 
-from foon_tui.jsonform import from_json
 from foon_tui.merge import merge_paths, merged_subgraph
 from foon_tui.model import FunctionalUnit, Motion, ObjectNode, Provenance, Subgraph
 from foon_tui.parse import parse_bytes, parse_text, read_file

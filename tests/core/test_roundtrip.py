@@ -5,11 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from tests.helpers.data import data_root
 
 from foon_tui.jsonform import from_json, to_json
 from foon_tui.parse import parse_text, read_file
 from foon_tui.write import write_text
+from tests.helpers.data import data_root
 
 FOON111 = data_root() / "subgraphs" / "FOON-111"
 NAMES = sorted(p.name for p in FOON111.glob("*.txt")) if FOON111.is_dir() else ["<no data>"]

@@ -20,8 +20,9 @@ import uuid
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
+
 from tests.helpers.app import demo_copy
+from tests.helpers.binaries import make_clip, require_binary
 
 pytestmark = [pytest.mark.tmux, pytest.mark.slow]
 

@@ -6,12 +6,12 @@ Every expected figure below is worked out by hand in the comment next to it.
 from __future__ import annotations
 
 import pytest
-from tests.helpers.checker import check_tree, foon_units, obj_key
 
 from foon_tui.index import UniversalIndex
 from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, search
+from tests.helpers.checker import check_tree, foon_units, obj_key
 from tests.helpers.fixtures import foon_text
 
 

@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import pytest
 
-from tests.helpers.checker import check_tree, foon_units, min_depths, obj_key
 from foon_tui.parse import parse_text
+from tests.helpers.checker import check_tree, foon_units, min_depths, obj_key
 from tests.helpers.fixtures import foon_text
-
 
 FOON = foon_text("salted-stirred.txt")
 

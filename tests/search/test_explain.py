@@ -6,13 +6,14 @@ import json
 from pathlib import Path
 
 import pytest
-from tests.helpers.sandwich import BASE, GOAL, KITCHEN, RECIPE
 
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import open_workspace
 from foon_tui.model import KitchenItem
 from foon_tui.parse import parse_text
 from foon_tui.search import Kitchen, PreparedFoon, search
+from tests.helpers.sandwich import BASE, GOAL, KITCHEN, RECIPE
+
 
 @pytest.fixture
 def session(tmp_path: Path) -> Session:

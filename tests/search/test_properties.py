@@ -14,6 +14,10 @@ from collections import deque
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+from foon_tui.model import KitchenItem
+from foon_tui.parse import parse_text
+from foon_tui.search import Kitchen, PreparedFoon, search
 from tests.helpers.checker import (
     INF,
     check_tree,
@@ -23,10 +27,6 @@ from tests.helpers.checker import (
     node_key,
     unit_key,
 )
-
-from foon_tui.model import KitchenItem
-from foon_tui.parse import parse_text
-from foon_tui.search import Kitchen, PreparedFoon, search
 
 POOL = [  # (lines, KitchenItem)
     ("O\ta\nS\ts", KitchenItem(label="a", states=["s"])),

@@ -6,11 +6,11 @@ import json
 import os
 
 import pytest
-from tests.helpers.app import build, demo_copy, notices, rich_text, settle, type_in, until
 
 from foon_tui.parse import read_file
 from foon_tui.validate import validate
 from foon_tui.write import write_text
+from tests.helpers.app import build, demo_copy, notices, rich_text, settle, type_in, until
 
 pytestmark = pytest.mark.asyncio
 

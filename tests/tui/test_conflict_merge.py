@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
 from foon_tui.tui.screens.conflict import ConflictDialog
 from tests.helpers.app import build, demo_copy, settle, shown, type_in, until
 

@@ -8,10 +8,10 @@ from functools import partial
 
 import pytest
 from textual.widgets import Input, OptionList
-from tests.helpers.app import build, demo_copy, settle, until
 
 from foon_tui.tui.screens.files import Picker, media_picker
 from foon_tui.video.locate import list_videos
+from tests.helpers.app import build, demo_copy, settle, until
 
 pytestmark = pytest.mark.asyncio
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import build, demo_copy, settle, until
-from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.tui.widgets.video.pane import VideoPane
+from tests.helpers.app import build, demo_copy, settle, until
+from tests.helpers.binaries import make_clip, require_binary
 
 TIMEOUT = 30.0
 EGGS = "subgraphs/scrambled_eggs.txt"

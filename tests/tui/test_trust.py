@@ -15,10 +15,10 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import build, demo_copy, notices, settle, until
-from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.tui.widgets.video.pane import VideoPane
+from tests.helpers.app import build, demo_copy, notices, settle, until
+from tests.helpers.binaries import make_clip, require_binary
 
 pytestmark = pytest.mark.mpv
 

@@ -17,22 +17,22 @@ import time
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import notices, until
-from tests.helpers.binaries import make_clip, require_binary
-from tests.helpers.video import FieldsTarget, loaded, press
 from textual.app import App, ComposeResult
 from textual.widgets import Input, Static
 
-from foon_tui.tui.keymap import bindings
-from foon_tui.annotate.trust import PlayerLaunch
-from foon_tui.video.mpv.process import MpvProcess, make_private_dir
-from foon_tui.times import TimeFormat
 from foon_tui.annotate.config import VideoSection
-from foon_tui.video.controller import find_timelog, find_video, source_candidates
+from foon_tui.annotate.trust import PlayerLaunch
+from foon_tui.times import TimeFormat
+from foon_tui.tui.keymap import bindings
 from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO, VIDEO_MODE
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
+from foon_tui.video.controller import find_timelog, find_video, source_candidates
+from foon_tui.video.mpv.process import MpvProcess, make_private_dir
+from tests.helpers.app import notices, until
+from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.video import FieldsTarget, loaded, press
 
 TIMEOUT = 10.0  # only guards against hangs
 FRAME = 1 / 25

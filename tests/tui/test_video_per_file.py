@@ -7,9 +7,6 @@ import os
 from pathlib import Path
 
 import pytest
-from tests.helpers.app import notices, until
-from tests.helpers.binaries import make_clip, require_binary
-from tests.helpers.video import FieldsTarget, loaded, press
 from textual.app import App, ComposeResult
 from textual.widgets import Input
 
@@ -22,6 +19,9 @@ from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.video.timelog import load_plain, marks_path_for
+from tests.helpers.app import notices, until
+from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.video import FieldsTarget, loaded, press
 
 URL = "https://www.youtube.com/watch?v=abc"
 

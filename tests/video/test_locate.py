@@ -7,12 +7,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
 
-from foon_tui.video.controller import PlayerState, VideoController
 from foon_tui.annotate.config import VideoSection
+from foon_tui.video.controller import PlayerState, VideoController
 from foon_tui.video.locate import VideoChoice, resolve_video
 from foon_tui.video.marking import MarkRefused
+from tests.helpers.binaries import make_clip, require_binary
 
 TIMEOUT = 15.0
 

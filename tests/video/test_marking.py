@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from foon_tui.times import Reading, TimeFormat, infer_format, infer_reading, parse_time
 from foon_tui.video.marking import (
     MAX_OFFSET_MS,
     MarkRefused,
@@ -17,7 +18,6 @@ from foon_tui.video.marking import (
     make_mark,
     mark_seconds,
 )
-from foon_tui.times import Reading, TimeFormat, infer_format, infer_reading, parse_time
 
 
 @pytest.mark.parametrize(

@@ -6,9 +6,9 @@ import re
 import subprocess
 
 import pytest
-from tests.helpers.binaries import require_binary
 
 from foon_tui.video.mpv import options
+from tests.helpers.binaries import require_binary
 
 # Each runs code, loads other configuration, writes files or plays what it names.
 DANGEROUS = [

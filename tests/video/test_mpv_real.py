@@ -18,7 +18,6 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.video.mpv.ipc import MpvClient, MpvCommandError, MpvConnectionError, MpvError
 from foon_tui.video.mpv.process import (
@@ -33,6 +32,7 @@ from foon_tui.video.mpv.process import (
     socket_accepts,
     verify_private_dir,
 )
+from tests.helpers.binaries import make_clip, require_binary
 
 TIMEOUT = 10.0  # generous: only guards against hangs
 FRAME = 1 / 25  # the clip's frame duration

@@ -6,7 +6,6 @@ import asyncio
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.annotate.session import Session
 from foon_tui.annotate.workspace import init_workspace, open_workspace
@@ -15,6 +14,7 @@ from foon_tui.times import Reading, TimeFormat
 from foon_tui.video.controller import PlayerState, VideoController
 from foon_tui.video.locate import resolve_video
 from foon_tui.video.segment import Segmentation
+from tests.helpers.binaries import make_clip, require_binary
 
 TIMEOUT = 20.0
 UNIT = "O1\tbowl\t0\nS1\tempty\nM{n}\t{motion}\nO1\tbowl\t0\nS2\tfull\n//\n"

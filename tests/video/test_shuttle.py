@@ -7,10 +7,10 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import make_clip, require_binary
 
 from foon_tui.video.controller import PlayerState, VideoController
 from foon_tui.video.shuttle import ShuttleState, press
+from tests.helpers.binaries import make_clip, require_binary
 
 TIMEOUT = 20.0
 

@@ -10,10 +10,10 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from tests.helpers.binaries import require_binary
 
 from foon_tui.video.controller import VideoController
 from foon_tui.video.mpv.process import OWNER_FILE, make_private_dir, remove_stale_private_dirs
+from tests.helpers.binaries import require_binary
 
 REPO = Path(__file__).resolve().parents[2]
 MAKER = """

@@ -37,8 +37,8 @@ class _UsageError(Exception):
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from ..dispatch import add_command
     from ...diagnostics import CODES, Severity
+    from ..dispatch import add_command
 
     warnings = ", ".join(c for c, info in CODES.items() if info.severity is Severity.WARNING)
     p = add_command(sub, "validate",
@@ -142,9 +142,9 @@ def _universal(path_text: str):
 def run(args: argparse.Namespace) -> int:
     from ...files import expand_paths
     from ...parse import read_file
-    from ..report import SelectionError, exit_code, parse_selection, render, select
     from ...tables import TableError, load_motion_rates
     from ...validate import validate
+    from ..report import SelectionError, exit_code, parse_selection, render, select
 
     try:
         selected = parse_selection(args.select)
