@@ -8,39 +8,9 @@ from __future__ import annotations
 import pytest
 
 from foon_tui.index import UniversalIndex
-from foon_tui.model import KitchenItem
-from foon_tui.parse import parse_text
 from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, search
-from tests.helpers.checker import check_tree, foon_units, obj_key
 from tests.helpers.fixtures import foon_text
-
-
-def units_of(text: str):
-    result = parse_text(text, "hand.txt")
-    assert result.ok, result.diagnostics
-    return list(result.subgraph.units)
-
-
-def obj(label, *states, ingredients=(), container=None) -> KitchenItem:
-    return KitchenItem(label=label, states=list(states), ingredients=list(ingredients),
-                       container=container)
-
-
-def run(text, goal, kitchen, algorithm, utensils=(), rates=None):
-    return search(PreparedFoon(units_of(text)), goal, Kitchen(kitchen), utensils, rates or {},
-                  algorithm)
-
-
-def motions(result) -> list[str]:
-    return [s.motion for s in result.units]
-
-
-def checked(result, text, kitchen, utensils=(), rates=None):
-    problems = check_tree(result.to_json(), foon_units(units_of(text)),
-                          {obj_key(k.model_dump()) for k in kitchen}, set(utensils), rates or {})
-    assert problems == []
-    return result
-
+from tests.helpers.search import checked, motions, obj, run, units_of
 
 # --- each algorithm's choice, and ties ------------------------------------------------
 SALAD = """\

@@ -9,7 +9,7 @@ from foon_tui.search import Kitchen, PreparedFoon, search
 from foon_tui.search.identity import item_identity
 from foon_tui.search.optimal import optimal_trees
 from foon_tui.search.solver import HighsProgram, Outcome
-from tests.search.test_algorithms import checked, obj, run, units_of
+from tests.helpers.search import checked, obj, run, units_of
 
 # Two ways to the dressing: 'whisk' takes one bowl holding three ingredients (1 input
 # object, 3 counted one by one), 'shake' takes two plain inputs (2 and 2).
