@@ -178,10 +178,14 @@ def main() -> int:
         foon = write(1_000_000, tmp / "s1m")
         argv = [py, "-m", "foon_tui", "search", "--foon", str(foon), "--goal-json",
                 str(foon.parent / "goal.json"), "--format", "json"]
-        load_code = ("import sys; from foon_tui.cache import load_cached; "
-                     "load_cached([sys.argv[1]], use_cache=sys.argv[2] == '1')")
+        # As the CLI runs a command: the cyclic GC off, and a flushed early exit instead of
+        # tearing a million objects down; the search's prepared form is part of the load.
+        load_code = ("import gc, os, sys; gc.disable(); from foon_tui.cache import load_cached; "
+                     "from foon_tui.search.prepared import PreparedFoon; "
+                     "PreparedFoon(load_cached([sys.argv[1]], use_cache=sys.argv[2] == '1')[0]); "
+                     "sys.stdout.flush(); os._exit(0)")
         cpu, wall, rss = child([py, "-c", load_code, str(foon), "0"], env)
-        row("1M: load (parse + index), no cache (target <= 15 s)", cpu / 1000, "s",
+        row("1M: load (parse, index, prepare), no cache (target <= 15 s)", cpu / 1000, "s",
             f"wall {wall / 1000:.1f} s, peak {rss:.0f} MB")
         child([py, "-c", load_code, str(foon), "1"], env)  # writes the entry
         cpu, wall, rss = child([py, "-c", load_code, str(foon), "1"], env)

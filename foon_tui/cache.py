@@ -22,6 +22,7 @@ import hashlib
 import os
 import tempfile
 from collections.abc import Iterable
+from itertools import chain
 from pathlib import Path
 
 import orjson
@@ -44,7 +45,16 @@ from .model import (
     TimeSpan,
 )
 from .parse import ParseResult, decoded, file_lines
-from .shapes import all_of, boolean, opt_bool, opt_float, opt_int, opt_text, rows_below, text, texts
+from .shapes import (
+    all_below,
+    all_of,
+    boolean,
+    opt_float,
+    opt_int,
+    opt_text,
+    rows_below,
+    text,
+)
 
 FORMAT = "foon-tui-parse-cache/2"
 SUFFIX = ".foon-cache.json"
@@ -155,11 +165,28 @@ def _decode_index(rows: list, results: list[ParseResult]) -> UniversalIndex:
 def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[ObjectNode]]:
     # The digest already rules out damage; the constructors still check every label, and
     # anything of the wrong shape raises, which makes the entry a miss.
-    states = [State(label, opt_int(ident), texts(related), texts(ingredients), opt_text(raw))
-              for label, ident, related, ingredients, raw in doc["states"]]
-    objects = [ObjectNode(label, opt_int(ident), opt_bool(flag), opt_text(category),
-                          boolean(marked), tuple([states[i] for i in st]), opt_text(raw))
-               for label, ident, flag, category, marked, st, raw in doc["objects"]]
+    # Column by column, each checked in C; the constructors still check every label.
+    none = type(None)
+    rows = doc["states"]
+    labels, idents, related, ingredients, raws = (
+        all_of(column, *kinds) for column, kinds in zip(
+            zip(*rows) if rows else ((),) * 5,
+            ((str,), (int, none), (list, none), (list, none), (str, none))))
+    for lists in (related, ingredients):
+        all_of(chain.from_iterable(x for x in lists if x is not None), str)
+    states = [State(label, ident, rel if rel is None else tuple(rel),
+                    ing if ing is None else tuple(ing), raw)
+              for label, ident, rel, ing, raw in zip(labels, idents, related, ingredients, raws)]
+    rows = doc["objects"]
+    labels, idents, flags, categories, marks, state_rows, raws = (
+        all_of(column, *kinds) for column, kinds in zip(
+            zip(*rows) if rows else ((),) * 7,
+            ((str,), (int, none), (bool, none), (str, none), (bool,), (list,), (str, none))))
+    state_rows = rows_below(state_rows, len(states))
+    objects = [ObjectNode(label, ident, flag, category, marked,
+                          tuple([states[i] for i in st]), raw)
+               for label, ident, flag, category, marked, st, raw
+               in zip(labels, idents, flags, categories, marks, state_rows, raws)]
     motions = [Motion(label, opt_int(ident), boolean(composite), tuple(map(_span, spans)),
                       _form(form), opt_text(raw))
                for label, ident, composite, form, raw, spans in doc["motions"]]
@@ -168,16 +195,20 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
         fpath = text(f["path"])
         provs: dict[tuple, Provenance] = {}
         units = []
-        for ins, m, outs, prov in f["units"]:
-            ps = []
+        rows = f["units"]
+        ins_rows, ms, outs_rows, prov_rows = zip(*rows) if rows else ((),) * 4
+        ins_rows, outs_rows = (rows_below(r, len(objects)) for r in (ins_rows, outs_rows))
+        ms = all_below(ms, len(motions) + 1, offset=1)  # -1: no motion
+        for prov in prov_rows:
             for a, b, c in prov:
-                p = provs.get((a, b, c))
-                if p is None:
-                    p = provs[(a, b, c)] = Provenance(opt_text(a), opt_int(b), opt_text(c))
-                ps.append(p)
-            units.append(FunctionalUnit(
-                tuple([objects[i] for i in ins]), None if m < 0 else motions[m],
-                tuple([objects[i] for i in outs]), tuple(ps)))
+                key = (a, b, c)
+                if key not in provs:
+                    provs[key] = Provenance(opt_text(a), opt_int(b), opt_text(c))
+        motions_or_none = [*motions, None]  # [-1] is None
+        units = [FunctionalUnit(tuple([objects[i] for i in ins]), motions_or_none[m],
+                                tuple([objects[i] for i in outs]),
+                                tuple([provs[(a, b, c)] for a, b, c in prov]))
+                 for ins, m, outs, prov in zip(ins_rows, ms, outs_rows, prov_rows)]
         layout = f["layout"]
         sub = Subgraph(
             dialect=f["dialect"],

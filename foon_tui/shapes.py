@@ -6,6 +6,8 @@ otherwise, so a reader can turn any damaged or foreign entry into one clean miss
 
 from __future__ import annotations
 
+from itertools import chain
+
 
 def text(v) -> str:
     if type(v) is not str:
@@ -15,10 +17,6 @@ def text(v) -> str:
 
 def opt_text(v) -> str | None:
     return None if v is None else text(v)
-
-
-def texts(v) -> tuple[str, ...] | None:
-    return None if v is None else tuple(text(x) for x in v)
 
 
 def opt_int(v) -> int | None:
@@ -39,10 +37,6 @@ def boolean(v) -> bool:
     return v
 
 
-def opt_bool(v) -> bool | None:
-    return None if v is None else boolean(v)
-
-
 def below(v, limit: int) -> int:
     """An index into something of ``limit`` items."""
     if type(v) is not int or not 0 <= v < limit:
@@ -58,11 +52,19 @@ def all_of(values, *types: type) -> tuple:
     return out
 
 
+def all_below(values, limit: int, offset: int = 0) -> tuple[int, ...]:
+    """``values`` as a tuple, when each is a whole number from ``-offset`` below ``limit - offset``."""
+    out = all_of(values, int)
+    if out and (min(out) < -offset or max(out) >= limit - offset):
+        raise ValueError("expected numbers in range")
+    return out
+
+
 def rows_below(rows, limit: int, kind=tuple) -> list:
     """``rows`` (lists of numbers) as a list of ``kind``, when every number is an index
     into something of ``limit`` items."""
     out = list(map(kind, rows))
-    flat = [v for row in out for v in row]
+    flat = list(chain.from_iterable(out))
     if flat and (not set(map(type, flat)) <= {int} or min(flat) < 0 or max(flat) >= limit):
         raise ValueError("expected numbers in range")
     return out

@@ -18,12 +18,12 @@ import operator
 import threading
 import weakref
 from collections.abc import Iterable
-from itertools import islice
+from itertools import chain, islice
 
 from ..errors import paused_gc
 from ..index import UniversalIndex
 from ..model import FunctionalUnit, KitchenItem, ObjectNode
-from ..shapes import below, opt_text, rows_below, text
+from ..shapes import all_of, below, rows_below, text
 from .identity import Identity, View, item_identity, view_of
 
 INF = 1 << 30  # "cannot be made" in depth bounds
@@ -92,23 +92,40 @@ class PreparedFoon:
         p.version = 0
         p._reset()
         units = list(index)
-        views = [View(Identity(text(label), frozenset(map(text, states)),
-                               tuple(sorted(map(text, ingredients))), opt_text(container)),
-                      tuple(states), tuple(ingredients))
-                 for label, states, ingredients, container in data["views"]]
+        rows = data["views"]
+        labels, states, ingredients, containers = (
+            all_of(column, *kinds) for column, kinds in zip(
+                zip(*rows) if rows else ((),) * 4, ((str,), (list,), (list,), (str, type(None)))))
+        for lists in (states, ingredients):
+            all_of(chain.from_iterable(lists), str)
+        # tuple.__new__ makes the named tuples without their Python-level __new__.
+        make = tuple.__new__
+        identities = [make(Identity, (label, frozenset(st), tuple(sorted(ing)), c))
+                      for label, st, ing, c in zip(labels, states, ingredients, containers)]
+        views = [make(View, (i, tuple(st), tuple(ing)))
+                 for i, st, ing in zip(identities, states, ingredients)]
         n_views = len(views)
         p.views = views
-        p.ids = {v.identity: n for n, v in enumerate(views)}
+        p.ids = dict(zip(identities, range(n_views)))
         if len(p.ids) != n_views:
             raise ValueError("two objects with one identity")
-        for n, v in enumerate(views):
-            p.by_label.setdefault(v.identity.label, []).append(n)
-        p._node_memo = {id(nodes[i]): (nodes[i], below(n, n_views)) for i, n in data["nodes"]}
+        by_label = p.by_label
+        for n, label in enumerate(labels):
+            hit = by_label.get(label)
+            if hit is None:
+                by_label[label] = [n]
+            else:
+                hit.append(n)
+        pairs = rows_below(data["nodes"], max(len(nodes), n_views))
+        if pairs and max(i for i, _ in pairs) >= len(nodes) or pairs and max(
+                n for _, n in pairs) >= n_views or not set(map(len, pairs)) <= {2}:
+            raise ValueError("node numbers out of range")
+        p._node_memo = {id(nodes[i]): (nodes[i], n) for i, n in pairs}
         p.producers = rows_below(data["producers"], len(units), list)
         p.unit_in, p.unit_out, p.unit_makes = (
             rows_below(data[f], n_views) for f in ("unit_in", "unit_out", "unit_makes"))
         (p.weight,) = rows_below([data["weight"]], INF, list)
-        p.bundles = [tuple((below(k, INF), text(label)) for k, label in b)
+        p.bundles = [tuple((below(k, INF), text(label)) for k, label in b) if b else ()
                      for b in data["bundles"]]
         p.units = units
         p.motion = [u.motion.label if u.motion is not None else "" for u in units]
