@@ -226,6 +226,7 @@ async def test_without_video_the_pane_is_one_line_and_mpv_is_not_started(tmp_pat
         assert pane.video is None and pane.has_class("-no-log")
         assert pane.controller.process is None and pane.state.status == "off"
         assert "no video" in str(pane.query_one("#video-status").render())
+        assert "▸ no video" in str(app.main_screen.query_one("#title-bar").render())
         assert app.query_one("#video-pane").outer_size.height <= 3
 
 

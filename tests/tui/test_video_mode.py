@@ -61,6 +61,9 @@ async def test_video_mode_keys_drive_mpv_and_mark(workspace: Path) -> None:
     async with app.run_test(size=(140, 40)) as pilot:
         pane = await ready(pilot)
         screen = app.main_screen
+        # The header names the file's video beside the file.
+        title = str(screen.query_one("#title-bar").render())
+        assert "subgraphs/green_tea.txt  ▸ green_tea.mp4" in title
         label = screen.editor._field(("in", 0, None, "label"))
         screen.set_focus(label)
         await pilot.pause()

@@ -137,6 +137,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         self._narrow = False
         self._watch_stop: threading.Event | None = None
         self._jump = None  # a search step's unit to show once its file is open
+        self._remember_timer = None
+        self._unit_to_remember: tuple[str, int | None] | None = None
         # Per file, while segmenting: unit index -> [start, end] not yet in the file.
         self.segments: dict[str, dict[int, list[str]]] = {}
         self._to_fill: dict[str, list[list[str]]] = {}  # new units to fill in, in order
@@ -213,6 +215,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         t.append(f" {self.workspace.name}", style="bold")
         if self.doc is not None:
             t.append(f"  ·  {self.doc.display}")
+            pane = self.video_pane()
+            if pane is not None:  # the file's one video (or none), beside its name
+                t.append(f"  ▸ {pane.video.name}" if pane.video is not None else
+                         "  ▸ no video", style="cyan" if pane.video is not None else "dim")
             if self.doc.read_only:
                 t.append("  read-only", style="bold red")
             elif self.doc.dirty or self.editor.dirty:
@@ -229,10 +235,16 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     # --- loading ---------------------------------------------------------------
     @work(thread=True, exclusive=True, group="load")
     def load_workspace(self) -> None:
+        from ...annotate.step_unit import StepUnit
+
         try:
-            first = initial_file(self.workspace)
+            first = initial_file(self.workspace, self.state_store)
+            last = self.state_store.last_file()
             if first is not None:
-                self.post_message(Opened(self.session.open(first)))
+                doc = self.session.open(first)
+                if last is not None and last[0] == first and last[1] is not None:
+                    self._jump = StepUnit(doc.display, last[1], None)  # the unit open last
+                self.post_message(Opened(doc))
             report = self.session.load()
             pending = self.journal.pending() if self.journal is not None else []
         except OSError as exc:  # e.g. a folder that cannot be listed
@@ -264,6 +276,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     def on_unmount(self) -> None:
         if self._watch_stop is not None:
             self._watch_stop.set()
+        if self._unit_to_remember is not None:  # quitting before the timer fired
+            self.state_store.remember_file(*self._unit_to_remember)
 
     @on(OpenStep)
     def _open_step(self, event: OpenStep) -> None:
@@ -387,8 +401,6 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         elif saved is not None and saved[1] is not None and saved[1] < len(doc.units):
             self.editor.load_unit(saved[1])
         self.refresh_units()
-        if doc.exists:
-            self._remember_worker(doc.display)
         jump, self._jump = self._jump, None
         if jump is not None and jump.display == doc.display and jump.unit < len(doc.units):
             self.selected = jump.unit
@@ -396,6 +408,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             self.refresh_units(keep=jump.unit)
         else:
             jump = None
+        self._note_unit()
         pane = self.video_pane()
         if pane is not None:  # the file's video, and the step's moment in it
             pane.show_for(doc.path, doc.subgraph.header("Source"),
@@ -404,9 +417,22 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             notify_text(self, f"{doc.display} opened read-only: {doc.read_only_reason}",
                         severity="warning", timeout=8)
 
+    def _note_unit(self) -> None:
+        """Remember the open file and unit in .foon/state.json, once the cursor rests."""
+        if self._remember_timer is not None:
+            self._remember_timer.stop()
+        doc = self.doc
+        if doc is None or not doc.exists:
+            return
+        unit = self.editor.index if self.editor.index is not None else self.selected
+        self._unit_to_remember = (doc.display, unit)
+        self._remember_timer = self.set_timer(0.5, self._remember_worker)
+
     @work(thread=True, group="state")
-    def _remember_worker(self, display: str) -> None:
-        self.state_store.remember_file(display)
+    def _remember_worker(self) -> None:
+        last, self._unit_to_remember = self._unit_to_remember, None
+        if last is not None:
+            self.state_store.remember_file(*last)
 
     def refresh_units(self, keep: int | None = None) -> None:
         """Re-check the open file and redraw its unit list with the markers."""
@@ -583,6 +609,10 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             self.refresh_units()
             self._journal(durable=True)
 
+    @on(VideoPane.VideoChanged)
+    def _video_changed(self, event: VideoPane.VideoChanged) -> None:
+        self.update_title()
+
     @on(VideoPane.ModeChanged)
     def _video_mode_changed(self, event: VideoPane.ModeChanged) -> None:
         """Out of video mode: the units segmentation made are filled in, one by one."""
@@ -662,10 +692,12 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             return
         self.selected = message.index
         await self.editor.load_unit(message.index, focus=("in", 0, None, "label"))
+        self._note_unit()
 
     @on(UnitHighlighted)
     def _unit_highlighted(self, message: UnitHighlighted) -> None:
         self.selected = message.index
+        self._note_unit()
         unit = self.selected_unit
         if unit is not None:
             self.universal.show_provenance(unit, self.session.provenance(unit),
@@ -1180,9 +1212,15 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
                 target = pane
         if target is None:
             target = self.query_one("#side" if self.side_visible else "#units-pane")
-        width = max(20, min(target.outer_size.width + delta, self.app.size.width - 30))
+        width = max(20, min(target.outer_size.width + delta, self._widest(target)))
         target.styles.width = width
         self._remember_width(target.id or "", width)  # kept in .foon/state.json
+
+    def _widest(self, pane: Widget) -> int:
+        """The most a side pane may take: the editor keeps 30 columns beside the other."""
+        other = self.query_one("#side" if pane.id == "units-pane" else "#units-pane")
+        beside = other.outer_size.width if other.display else 0
+        return max(20, self.app.size.width - 30 - beside)
 
     @work(thread=True, group="state")
     def _remember_width(self, pane: str, width: int) -> None:

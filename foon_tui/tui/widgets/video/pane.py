@@ -363,6 +363,7 @@ the unit's start/end, **Enter** a segmentation boundary (ends this unit, starts 
                 self.seek_unit(start)
             return
         self.video = video
+        self.post_message(self.VideoChanged(video))
         if not self.is_mounted:
             return  # on_mount opens it
         if video is not None:
@@ -562,6 +563,13 @@ the unit's start/end, **Enter** a segmentation boundary (ends this unit, starts 
                 self.screen.focus_next()
         self._render_status()
         self.post_message(self.ModeChanged(False))
+
+    class VideoChanged(Message):
+        """The open file's video changed (the screen's title names it)."""
+
+        def __init__(self, video: Path | None) -> None:
+            super().__init__()
+            self.video = video
 
     class ModeChanged(Message):
         """Video mode went on or off (the screen fills in segmented units after it)."""
