@@ -78,6 +78,18 @@ class Tmux:
             time.sleep(0.2)
         raise AssertionError(f"{needle!r} not on screen after {timeout}s:\n{text}")
 
+    def wait_match(self, pattern: str, timeout: float = 30.0) -> str:
+        import re
+
+        end = time.monotonic() + timeout
+        text = ""
+        while time.monotonic() < end:
+            text = self.screen()
+            if re.search(pattern, text):
+                return text
+            time.sleep(0.2)
+        raise AssertionError(f"{pattern!r} not on screen after {timeout}s:\n{text}")
+
     def wait_gone(self, needle: str, timeout: float = 30.0) -> str:
         end = time.monotonic() + timeout
         text = self.screen()
@@ -253,3 +265,83 @@ def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
             time.sleep(0.1)
         else:
             raise AssertionError(f"mpv {pid} outlived the app")
+
+
+SOUP = ("# Source:\tvideos/soup.mp4\n//\n"
+        "O1\tbowl\t0\nS1\tempty\nM1\tpour\nO1\tbowl\t0\nS2\tcontains\t{water}\n//\n")
+
+
+def wait_clock(t: Tmux, seconds: float, timeout: float = 30.0) -> None:
+    """Wait until the video pane's clock, as drawn in the terminal, is past ``seconds``."""
+    import re
+
+    end = time.monotonic() + timeout
+    text = ""
+    while time.monotonic() < end:
+        text = t.screen()
+        found = re.search(r"playing (\d+):(\d\d\.\d\d) /", text)
+        if found and int(found[1]) * 60 + float(found[2]) >= seconds:
+            return
+        time.sleep(0.05)
+    raise AssertionError(f"the clock did not pass {seconds} s:\n{text}")
+
+
+def test_segment_two_units_while_the_clip_plays_and_fill_them_in(session):
+    """Video mode in a real terminal: Enter marks boundaries while mpv plays (ELAN), the
+    two new units are filled in after Esc, and the saved spans follow each other."""
+    t = session
+    require_binary("mpv")
+    make_clip(t.root / "videos" / "soup.mp4")
+    path = t.root / "subgraphs" / "0001-soup.txt"
+    path.write_text(SOUP)
+    config = t.root / "foon.toml"
+    config.write_text(config.read_text().replace(
+        "mpv_args = []", 'mpv_args = ["--vo=null", "--ao=null"]'))
+    t.start()
+    t.keys("C-o")
+    t.wait_for("Open a subgraph file")
+    t.type("soup")
+    t.keys("Enter")
+    t.wait_for("Unit 1 of 1")
+    t.wait_for("/ 0:10.00")  # soup.mp4, loaded in mpv
+    t.keys("F12")
+    t.wait_for("VIDEO MODE")
+    t.keys("Space")  # play
+    for k, at in enumerate((0.5, 1.5, 2.5, 3.5)):  # unit 1's start, then three boundaries
+        wait_clock(t, at)
+        t.keys("Enter")
+        t.wait_for(f"unit {k + 1} start")
+    t.keys("k")  # pause
+    t.wait_for("paused")
+    t.keys("Escape")  # out of video mode: the two new units, to fill in one by one
+    t.wait_for("2 new unit(s) from segmentation")
+    t.wait_gone("VIDEO MODE")
+    for after, motion, state in ((1, "stir", "mixed"), (2, "boil", "hot")):
+        t.wait_for(f"New unit (after unit {after})")
+        t.type(motion)  # the motion field has the focus; the inputs are unit 1's outputs
+        t.wait_match(rf"M\d+ +{motion} +\d")  # in the raw view, with its span
+        t.keys("Escape", "M-o")
+        t.type("bowl")
+        t.keys("Escape", "Tab", "Tab")
+        t.type(state)
+        t.wait_match(rf"S\d+ +{state}\b")
+        t.wait_for("no problems")
+        t.keys("C-r")
+        t.wait_for(f"Unit {after + 1} applied")
+    t.keys("C-s")
+    text = wait_file(path, "boil")
+    from foon_tui.parse import parse_text
+
+    units = parse_text(text, path.name).subgraph.units
+    assert [u.motion.label for u in units] == ["pour", "stir", "boil"], text
+    spans = [u.motion.spans[0] for u in units]
+    for a, b in zip(spans, spans[1:]):
+        assert a.end.text == b.start.text  # contiguous, exactly
+    for s in spans:
+        assert s.start.seconds < s.end.seconds
+    assert "\tmixed\n" in text and "\thot\n" in text
+    t.keys("C-q")
+    end = time.monotonic() + 10
+    while t.alive() and time.monotonic() < end:
+        time.sleep(0.2)
+    assert not t.alive()
