@@ -10,6 +10,7 @@ them, failed under CI=true.
 from __future__ import annotations
 
 import contextlib
+import itertools
 import os
 import shlex
 import signal
@@ -267,7 +268,7 @@ def test_mark_a_unit_against_real_mpv_in_a_real_terminal(session):
             raise AssertionError(f"mpv {pid} outlived the app")
 
 
-SOUP = ("# Source:\tvideos/soup.mp4\n//\n"
+SOUP = ("# Source:\tvideos/soup.mp4\n# Times:\tm:ss:xx\n//\n"
         "O1\tbowl\t0\nS1\tempty\nM1\tpour\nO1\tbowl\t0\nS2\tcontains\t{water}\n//\n")
 
 
@@ -335,7 +336,7 @@ def test_segment_two_units_while_the_clip_plays_and_fill_them_in(session):
     units = parse_text(text, path.name).subgraph.units
     assert [u.motion.label for u in units] == ["pour", "stir", "boil"], text
     spans = [u.motion.spans[0] for u in units]
-    for a, b in zip(spans, spans[1:]):
+    for a, b in itertools.pairwise(spans):
         assert a.end.text == b.start.text  # contiguous, exactly
     for s in spans:
         assert s.start.seconds < s.end.seconds

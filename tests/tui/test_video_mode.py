@@ -4,6 +4,7 @@ the editor's fields, never for a fixed time."""
 
 from __future__ import annotations
 
+import itertools
 import os
 import re
 from pathlib import Path
@@ -14,6 +15,7 @@ from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane, VideoStatus
 from tests.helpers.app import build, demo_copy, settle, type_in, until
 from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.video import loaded
 
 pytestmark = pytest.mark.mpv
 
@@ -37,8 +39,7 @@ def workspace(tmp_path: Path, clip: Path) -> Path:
 async def ready(pilot) -> VideoPane:
     await settle(pilot)
     pane = pilot.app.query_one(VideoPane)
-    await until(pilot, lambda: pane.state.connected and pane.state.loaded
-                and pane.state.duration and pane.state.time_pos is not None, "the video")
+    await loaded(pilot, pane)
     return pane
 
 
@@ -141,8 +142,10 @@ async def test_video_mode_keys_drive_mpv_and_mark(workspace: Path) -> None:
 
 
 def strip_times(path: Path) -> None:
-    path.write_text(re.sub(r"^(M\d+\t[^\t\n]+)\t[^\n]*$", r"\1", path.read_text(),
-                           flags=re.M))
+    """No motion times, and hundredths for the marks (boundaries 1.2 s apart stay apart
+    however late a key is read)."""
+    text = re.sub(r"^(M\d+\t[^\t\n]+)\t[^\n]*$", r"\1", path.read_text(), flags=re.MULTILINE)
+    path.write_text(text.replace("//\n", "# Times:\tm:ss:xx\n//\n", 1))
 
 
 async def test_segmentation_marks_units_while_playing_and_new_ones_are_filled_in(
@@ -159,11 +162,12 @@ async def test_segmentation_marks_units_while_playing_and_new_ones_are_filled_in
         await pilot.press("space")
         boundaries = []
         for k in range(6):  # unit 1's start, then 5 boundaries: units 1-4 and a new 5th
-            await until(pilot, lambda: (p := prop(pane, "time-pos")) is not None
-                        and p >= 0.5 + 1.2 * k, f"the clip at {0.5 + 1.2 * k:.1f} s")
+            when = 0.5 + 1.2 * k
+            await until(pilot, lambda when=when: (p := prop(pane, "time-pos")) is not None
+                        and p >= when, f"the clip at {when:.1f} s")
             await pilot.press("enter")
             # Boundary k starts unit k (a new unit from the fifth on).
-            await until(pilot, lambda: len(sp := screen.unit_spans()) > k and sp[k][0],
+            await until(pilot, lambda k=k: len(sp := screen.unit_spans()) > k and sp[k][0],
                         "the boundary")
             boundaries.append(screen.unit_spans()[k][0])
         await pilot.press("space")
@@ -187,8 +191,8 @@ async def test_segmentation_marks_units_while_playing_and_new_ones_are_filled_in
     spans = [(u.motion.spans[0].start, u.motion.spans[0].end) for u in units]
     assert [s.text for s, _ in spans] == boundaries[:5]
     assert spans[-1][1].text == boundaries[5]
-    for (_, end), (start, _) in zip(spans, spans[1:]):
+    for (_, end), (start, _) in itertools.pairwise(spans):
         assert end.text == start.text  # contiguous, exactly
     for start, end in spans:
-        assert start.seconds < end.seconds
+        assert start.seconds < end.seconds, (boundaries, read_file(tea).subgraph.units)
     assert [u.motion.label for u in units] == ["fill", "boil", "pour", "steep", "pour"]
