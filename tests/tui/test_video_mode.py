@@ -196,3 +196,34 @@ async def test_segmentation_marks_units_while_playing_and_new_ones_are_filled_in
     for start, end in spans:
         assert start.seconds < end.seconds, (boundaries, read_file(tea).subgraph.units)
     assert [u.motion.label for u in units] == ["fill", "boil", "pour", "steep", "pour"]
+
+
+async def test_video_mode_keys_are_remapped_in_foon_toml(tmp_path: Path) -> None:
+    """[keys] remaps the mode's keys by id, like every other; the help lists the new key."""
+    from tests.helpers.app import notices, rich_text
+
+    root = demo_copy(tmp_path)  # no video: the keys still reach the pane
+    config = root / "foon.toml"
+    config.write_text(config.read_text().replace(
+        '# save = "ctrl+s"', 'video-mode = "f11"\nvideo-mode-leave = "q"\n'
+                             'video-mode-goto-end = "x"'))
+    app = build(root, video_headless=True)
+    async with app.run_test(size=(140, 40)) as pilot:
+        await settle(pilot)
+        pane = app.query_one(VideoPane)
+        await pilot.press("f12")  # no longer bound
+        await pilot.press("f11")
+        await until(pilot, lambda: pane.mode, "the mode, on its new key")
+        await pilot.press("x")  # the unit's end: refused without a video, and says so
+        await until(pilot, lambda: any("no video" in n or "load a video" in n
+                                       for n in notices(app)), "the refusal")
+        await pilot.press("escape")  # no longer leaves
+        await pilot.pause()
+        assert pane.mode
+        await pilot.press("q")
+        await until(pilot, lambda: not pane.mode, "the mode to end")
+        await pilot.press("f1")
+        await until(pilot, lambda: app.screen.query("#help-keys"), "the help")
+        rows = rich_text(app.screen.query_one("#help-keys").content).splitlines()
+        assert any(r.split()[:2] == ["q", "video-mode-leave"] for r in rows)
+        assert any(r.split()[:2] == ["space,k", "video-mode-play"] for r in rows)
