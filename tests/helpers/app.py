@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import os
 import shutil
+import unicodedata
 from pathlib import Path
 
 from rich.text import Text
+from textual import events
+from textual.keys import _character_to_key, _get_unicode_name_from_key
 
 from foon_tui.annotate.workspace import data_dir, open_workspace
 from foon_tui.tui.app import FoonApp, make_app
@@ -81,3 +84,24 @@ def shown(widget) -> str:
     """The plain text a widget renders."""
     content = widget.render()
     return content.plain if isinstance(content, Text) else str(content)
+
+
+def key_event(key: str) -> events.Key:
+    """The event a terminal sends for ``key``, a key name or a character (as Pilot
+    builds it)."""
+    try:
+        char = unicodedata.lookup(_get_unicode_name_from_key(key))
+    except KeyError:
+        char = key if len(key) == 1 else None
+    if len(key) == 1 and not key.isalnum():
+        key = _character_to_key(key)
+    return events.Key(key, char)
+
+
+def send_burst(app, keys: list[str]) -> None:
+    """Queue ``keys`` through the driver, the door a terminal's keys use, all before
+    the app reads the first."""
+    for key in keys:
+        event = key_event(key)
+        event.set_sender(app)
+        app._driver.send_message(event)

@@ -199,7 +199,7 @@ class Annotator:
         moves = [(key, chain[n]) for key, n in (("tab", i + 1), ("shift+tab", i - 1))
                  if 0 <= n < len(chain) and isinstance(chain[n], (FieldInput, MovedBox))
                  and ed in chain[n].ancestors]
-        if isinstance(w, FieldInput):  # Up/Down: no list is open after a move or accept
+        if isinstance(w, FieldInput):  # Up/Down (after Escape if a list is open)
             for key, delta in (("down", 1), ("up", -1)):
                 if (n := self.editor.row_neighbour(w, delta)) is not None:
                     moves.append((key, n))
@@ -225,8 +225,8 @@ class Annotator:
                 return
         keys = shortest(start, target, lambda w: self._moves(w, chain))
         for key in keys:
-            if isinstance(self.app.focused, CompletingInput) and key in ("up", "down"):
-                self.app.focused.close_suggestions()  # (the list is closed here anyway)
+            if key in ("up", "down") and self._top() is not None:
+                await self.press("escape")  # Up/Down would move in the open list
             await self.press(key)
         if self.app.focused is not target:
             raise AssertionError(f"{keys} reached {getattr(self.app.focused, 'path', None)}, "

@@ -8,12 +8,8 @@ before the app reads the first key: opening a file, chaining a unit, rebuilding 
 from __future__ import annotations
 
 import re
-import unicodedata
 
-from textual import events
-from textual.keys import _character_to_key, _get_unicode_name_from_key
-
-from tests.helpers.app import build, demo_copy, settle, until
+from tests.helpers.app import build, demo_copy, send_burst, settle, until
 
 EGGS = "subgraphs/scrambled_eggs.txt"
 
@@ -25,17 +21,6 @@ KEYS = ["ctrl+o", *"scram", "enter", "f2", "end", "alt+p",
         "ctrl+s"]
 
 
-def key_event(key: str) -> events.Key:
-    """The event a terminal sends for ``key`` (as Pilot builds it)."""
-    if len(key) == 1 and not key.isalnum():
-        key = _character_to_key(key)
-    try:
-        char = unicodedata.lookup(_get_unicode_name_from_key(key))
-    except KeyError:
-        char = key if len(key) == 1 else None
-    return events.Key(key, char)
-
-
 async def typed(tmp_path, name: str, burst: bool) -> str:
     root = demo_copy(tmp_path, name)
     path = root / EGGS
@@ -44,10 +29,7 @@ async def typed(tmp_path, name: str, burst: bool) -> str:
     async with app.run_test(size=(120, 40)) as pilot:
         await settle(pilot)
         if burst:
-            for key in KEYS:  # all queued before the first is read
-                event = key_event(key)
-                event.set_sender(app)
-                app._driver.send_message(event)
+            send_burst(app, KEYS)  # all queued before the first is read
         else:
             for key in KEYS:
                 await pilot.press(key)

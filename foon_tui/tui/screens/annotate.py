@@ -516,7 +516,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             at = ed.index
         else:
             at = self.doc.add_unit(check.unit, ed.insert_at)
-        ed.load_unit(at)
+        ed.load_unit(at, focus=ed.cursor_path())  # the rows are rebuilt: the cursor stays
         self.selected = at
         self.refresh_units(keep=at)
         self._journal(durable=True)
@@ -675,11 +675,15 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             return
         ed = self.editor
         in_list = self.focused is self.units_pane.units_list
-        prev = self._selected_now() if in_list else ed.previous_index()
+        prev = self._selected_now() if in_list else None
+        if not self._leave_draft():
+            return
+        if not in_list:
+            # after the apply: a new unit just typed is the previous unit now (before it,
+            # the chain came from the unit above it and went in ahead of it)
+            prev = ed.previous_index()
         if prev is None:
             self.notify("There is no previous unit to start from", severity="warning")
-            return
-        if not self._leave_draft():
             return
         await ed.chain_from(prev)
         self.update_title()
@@ -1075,21 +1079,28 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     def action_new_file(self) -> None:
         folder = self.session.display(self.workspace.new_file_dir)
         editor = self.workspace.config.editor
-        self.app.push_screen(NewFileScreen(folder, editor.dialect, editor.time_precision),
-                             self._create_file)
+        self.app.push_screen(NewFileScreen(folder, editor.dialect, editor.time_precision,
+                                           keys=self.app), self._create_file)
 
-    def _create_file(self, spec: dict | None) -> None:
+    async def _create_file(self, spec: dict | None) -> None:
         if not spec:
             return
-        try:
-            doc = self.session.new_document(spec["name"], source=spec["source"],
-                                            dialect=spec["dialect"], times=spec.get("times"))
-        except (FileExistsError, ValueError) as exc:
-            notify_text(self, str(exc), severity="error")
-            return
-        self.show_document(doc)
-        self.editor.focus_first()
-        notify_text(self, f"{doc.display} created; it is written on the first save", timeout=4)
+        try:  # the dialog held the keys typed after its Enter: for the new file
+            try:
+                doc = self.session.new_document(spec["name"], source=spec["source"],
+                                                dialect=spec["dialect"], times=spec.get("times"))
+            except (FileExistsError, ValueError) as exc:
+                notify_text(self, str(exc), severity="error")
+                return
+            self.show_document(doc)
+            self.editor.focus_first()
+            await self.editor.settled()
+            notify_text(self, f"{doc.display} created; it is written on the first save",
+                        timeout=4)
+        finally:
+            release = getattr(self.app, "release_keys", None)
+            if release is not None:
+                release()
 
     @on(PickFile)
     def _pick_file(self, event: PickFile) -> None:

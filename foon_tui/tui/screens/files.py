@@ -274,10 +274,16 @@ def media_picker(title: str, list_files: Callable[[], list[Path]], *, root: Path
 class NewFileScreen(ModalScreen[dict | None]):
     """Name, video source and dialect of a new subgraph file."""
 
-    BINDINGS: ClassVar = [Binding("escape", "cancel", "Cancel", id="new-cancel")]
+    # Enter in a text field goes on in this key's turn: as a Submitted message it would
+    # move the focus after the keys typed next (the name's Enter would create the file).
+    BINDINGS: ClassVar = [Binding("escape", "cancel", "Cancel", id="new-cancel"),
+                          Binding("enter", "next", "Next", id="new-next", priority=True,
+                                  show=False)]
 
-    def __init__(self, folder: str, dialect: str, times: str = "m:ss") -> None:
+    def __init__(self, folder: str, dialect: str, times: str = "m:ss", *,
+                 keys: KeyHold | None = None) -> None:
         super().__init__()
+        self.keys = keys  # holds the keys typed after Create until the file is open
         self.folder = folder
         self.dialect = dialect
         self.times = times  # [editor] time_precision: the syntax offered first
@@ -304,10 +310,14 @@ class NewFileScreen(ModalScreen[dict | None]):
     def on_mount(self) -> None:
         self.set_focus(self.query_one("#new-name", Input))
 
-    @on(Input.Submitted)
-    def _next(self, event: Input.Submitted) -> None:
-        if event.input.id == "new-name":
-            self.query_one("#new-source", Input).focus()
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "next":  # only in the text fields: Enter presses a button, opens a list
+            return isinstance(self.focused, Input)
+        return True
+
+    def action_next(self) -> None:
+        if self.focused is not None and self.focused.id == "new-name":
+            self.set_focus(self.query_one("#new-source", Input))
         else:
             self._create()
 
@@ -318,6 +328,9 @@ class NewFileScreen(ModalScreen[dict | None]):
             self.query_one("#new-error", Static).update(
                 Text("Give the file a name, e.g. 0112-fried_rice.txt", style="red"))
             return
+        if self.keys is not None:
+            self.keys.hold_keys()  # the keys typed next are for the new file (released
+            # by the screen once it is open)
         self.dismiss({"name": name,
                       "source": self.query_one("#new-source", Input).value.strip() or None,
                       "dialect": self.query_one("#new-dialect", Select).value,

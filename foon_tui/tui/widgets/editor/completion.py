@@ -144,8 +144,15 @@ class CompletingInput(Input):
         self.kind = kind
         self.source = source
         self._suppress = False
+        self._stale = False  # a relation's list waits for the cursor to move
 
     # --- the drop-down -------------------------------------------------------
+    @property
+    def focused_now(self) -> bool:
+        """Focused now: ``has_focus`` follows the Focus event, which arrives after the
+        keys typed right behind a Tab (they would open no list)."""
+        return self.is_mounted and self.screen.focused is self
+
     @property
     def suggestions(self) -> SuggestionList | None:
         if not self.is_mounted:
@@ -176,7 +183,7 @@ class CompletingInput(Input):
 
     def refresh_suggestions(self) -> None:
         box = self.suggestions
-        if box is None or self.source is None or not self.has_focus:
+        if box is None or self.source is None or not self.focused_now:
             return
         counts, first = self.candidates()
         a, b = self._token()
@@ -216,6 +223,8 @@ class CompletingInput(Input):
 
     # --- keys ---------------------------------------------------------------
     def _open_list(self) -> SuggestionList | None:
+        if self._stale:  # the next key came before the deferred refresh: do it now
+            self._refresh_stale()
         box = self.suggestions
         return box if box is not None and box.owner is self and box.visible else None
 
@@ -261,11 +270,17 @@ class CompletingInput(Input):
     def _watch_value(self, value: str) -> None:
         super()._watch_value(value)
         # Typing opens the list; a value set by code (loading a unit) does not.
-        if self.has_focus and not self._suppress:
+        if self.focused_now and not self._suppress:
             if self.kind == "relation":
-                self.call_later(self.refresh_suggestions)  # it needs the moved cursor
+                self._stale = True
+                self.call_later(self._refresh_stale)  # it needs the moved cursor
             else:
                 self.refresh_suggestions()  # now: one screen update per keystroke
+
+    def _refresh_stale(self) -> None:
+        if self._stale:
+            self._stale = False
+            self.refresh_suggestions()
 
     def set_quietly(self, value: str) -> None:
         self._suppress = True

@@ -611,12 +611,22 @@ brings the states it has in at least half of its uses on that side (shown as
     def _usable(self, w: Widget) -> bool:
         return not w.disabled and w.display
 
+    def jump_target(self, target: str) -> Path:
+        """The field a jump key (:data:`JUMPS`) goes to in the form as it is now."""
+        path = JUMPS[target]
+        if path == FIRST_EMPTY:
+            return self._first_empty()
+        return path
+
+    def _first_empty(self) -> Path:
+        # relations are optional: the first empty label, state, motion or time
+        empty = [w for w in self.query(FieldInput)
+                 if self._usable(w) and not w.value and w.path[-1] != "relation"]
+        return empty[0].path if empty else self.first_path()
+
     def _focus_now(self, path: Path) -> bool:
         if path == FIRST_EMPTY:
-            # relations are optional: the first empty label, state, motion or time
-            empty = [w for w in self.query(FieldInput)
-                     if self._usable(w) and not w.value and w.path[-1] != "relation"]
-            path = empty[0].path if empty else self.first_path()
+            path = self._first_empty()
         w = self._field(path)
         if w is None or not self._usable(w):
             return False
@@ -635,18 +645,25 @@ brings the states it has in at least half of its uses on that side (shown as
         self.focus_path(JUMPS[target])
 
     def move_row(self, field: Widget, delta: int) -> None:
-        """Up/Down with no list open: the row above or below ``field``'s row, in the
-        same column where that row has one (else its last field)."""
+        """Up/Down with no list open: go to :meth:`row_neighbour`."""
+        target = self.row_neighbour(field, delta)
+        if target is not None:
+            self.screen.set_focus(target)
+
+    def row_neighbour(self, field: Widget, delta: int) -> Widget | None:
+        """The field in the row above (-1) or below (1) ``field``'s row, in the same
+        column where that row has one (else its last field); None at the first or
+        last row."""
         rows = [r for r in self.query(".row") if self._row_fields(r)]
         here = field.parent
-        if here not in rows:
-            return
+        if here not in rows or field not in self._row_fields(here):
+            return None
         i = rows.index(here) + delta
         if not 0 <= i < len(rows):
-            return  # the first or last row: stay
+            return None
         column = self._row_fields(here).index(field)
         target = self._row_fields(rows[i])
-        self.screen.set_focus(target[min(column, len(target) - 1)])
+        return target[min(column, len(target) - 1)]
 
     def _row_fields(self, row: Widget) -> list[Widget]:
         return [w for w in row.children if isinstance(w, FieldInput) and self._usable(w)]
@@ -769,6 +786,10 @@ brings the states it has in at least half of its uses on that side (shown as
     def _focused_path(self) -> Path | None:
         w = self.screen.focused if self.is_mounted else None
         return getattr(w, "path", None) if w is not None and w in self.query("*") else None
+
+    def cursor_path(self) -> Path | None:
+        """The field the cursor is in, if it is in the form."""
+        return self._focused_path()
 
     def _focused_object(self) -> tuple[str, int, int | None] | None:
         p = self._focused_path()
@@ -894,7 +915,7 @@ brings the states it has in at least half of its uses on that side (shown as
         if self.dirty or self.doc is None:
             return
         n = len(self.doc.units)
-        here = self._focused_path()  # the cursor stays in its field
+        here = self.cursor_path()  # the cursor stays in its field
         if self.index is not None and self.index < n:
             self.load_unit(self.index, focus=here)
         elif new_if_gone:
