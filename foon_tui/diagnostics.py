@@ -53,6 +53,7 @@ CODES: dict[str, CodeInfo] = {
     "FOON301": CodeInfo(W, "vocabulary", "motion missing from the success-rate table"),
     "FOON302": CodeInfo(W, "vocabulary", "label is a near miss of a known label"),
     "FOON303": CodeInfo(W, "vocabulary", "related object or ingredient names no object"),
+    "FOON304": CodeInfo(W, "vocabulary", "state missing from the known vocabulary"),
     # time
     "FOON401": CodeInfo(E, "time", "malformed time"),
     "FOON402": CodeInfo(E, "time", "end before start"),

@@ -5,7 +5,7 @@ place. It is pure and cheap (the TUI runs it on every keystroke): line numbers a
 worked out only for nodes that get a diagnostic, and the near-miss lookups of a
 :class:`ValidationContext` are built once and remembered.
 
-Vocabulary checks (FOON301-303) run only when a context gives a vocabulary, e.g.
+Vocabulary checks (FOON301-304) run only when a context gives a vocabulary, e.g.
 the labels of a universal FOON and its motion success-rate table.
 """
 
@@ -127,6 +127,22 @@ class _NearMiss:
         self.memo[label] = result
         return result
 
+    def closest(self, label: str) -> str | None:
+        """The most alike known word, typo or not (for "did you mean" on an unknown
+        word that is no near miss); the more used one of equals."""
+        if len(label) > MAX_FUZZY_CHARS or not self.choices:
+            return None
+        from rapidfuzz import fuzz, process
+
+        # plain ratio: 'with' is not offered 'cut with slits', as a partial match would
+        hits = process.extract(label.lower(), self.lowered, scorer=fuzz.ratio,
+                               score_cutoff=80, limit=5)
+        if not hits:
+            return None
+        top = max(score for _, score, _ in hits)
+        return min((self.choices[i] for _, score, i in hits if score == top),
+                   key=lambda c: (-self.counts[c], c))
+
 
 class ValidationContext:
     """What a file is checked against beyond itself. All parts are optional.
@@ -194,6 +210,10 @@ class ValidationContext:
 
     def suggest_state(self, label: str) -> str | None:
         return self._states.suggest(label)
+
+    def closest_state(self, label: str) -> str | None:
+        """The known state most like ``label`` (which need not be a typo of it)."""
+        return self._states.closest(label)
 
     def suggest_motion(self, label: str) -> str | None:
         return self._motions.suggest(label)
@@ -445,7 +465,7 @@ class _Checker:
                      note) -> None:
         ctx = self.ctx
         for k, s in enumerate(o.states):
-            if ctx.is_unknown_state(s.label):
+            if s.label != MISSING_LABEL and ctx.is_unknown_state(s.label):
                 note("FOON302", s.label, (i, side, j, k, "S"))
             if not ctx.checks_objects:
                 continue
@@ -476,8 +496,16 @@ class _Checker:
             what = {"O": "object", "S": "state", "M": "motion"}[kind]
             hint = {"O": ctx.suggest_object, "S": ctx.suggest_state,
                     "M": ctx.suggest_motion}[kind](name)
+            if hint is None and kind == "S":
+                # States are a small closed set, so a new one is worth a look (FOON304)
+                near = ctx.closest_state(name)
+                fix = f"did you mean '{near}'" if near else "check its spelling"
+                self.emit(line, col, "FOON304", f"state '{name}' is not in the known "
+                          f"vocabulary{more}; {fix}; if it is a new state, add it to the "
+                          "universal FOON")
+                return
             if hint is None:
-                return  # unknown but no near miss: a new label, which is fine
+                return  # unknown but no near miss: a new object or motion, which is fine
             self.emit(line, col, code, f"{what} '{name}' is not in the known vocabulary but "
                       f"'{hint}' is{more}; did you mean '{hint}'?")
             return

@@ -170,7 +170,8 @@ def vocab() -> ValidationContext:
                       "drinking glas": 30, "tong": 54, "trash bin": 4, "cooking pan": 20,
                       "chocolate": 4, "baking tray": 9, "scraper": 9, "raman": 3,
                       "egg white and yolk": 45, "salt": 9})
-    states = Counter({"empty": 9, "full": 9, "flakes": 1, "incomplete": 2, "mixed": 3})
+    states = Counter({"empty": 9, "full": 9, "flakes": 1, "incomplete": 2, "mixed": 3,
+                      "clean": 4, "contains": 9, "in": 9})
     motions = Counter({"pour": 9, "mix": 9, "chop": 9})
     rates = MotionRates(rates={"pour": 0.9, "mix": 0.9, "chop": 0.1, "squeeze": 0.5})
     return ValidationContext(labels, states, motions, rates=rates, objects={"stove"},
@@ -236,7 +237,11 @@ def test_near_miss_of_states_and_motions(vocab):
     text = unit(obj("bowl", "emtpy"), "M\tmix", obj("bowl", "full"))
     assert found(text, vocab) == [(2, 3, "FOON302")]
     assert "state 'emtpy'" in messages(text, vocab)["FOON302"]
-    assert codes(unit(obj("bowl", "flake"), "M\tmix", obj("bowl", "complete")), vocab) == []
+    # not typos of 'flakes' and 'incomplete' (no FOON302), but unknown states (FOON304)
+    other = unit(obj("bowl", "flake"), "M\tmix", obj("bowl", "complete"))
+    assert codes(other, vocab) == ["FOON304", "FOON304"]
+    hints = [d.message.split("; ")[1] for d in validate_text(other, "t.txt", vocab)]
+    assert hints == ["did you mean 'flakes'", "did you mean 'incomplete'"]
     no_rates = ValidationContext(motions={"chop": 3, "slice": 2})
     assert codes(unit(obj("bowl"), "M\tslcie", obj("bowl", "x")), no_rates) == ["FOON302"]
 
@@ -588,3 +593,24 @@ def test_an_empty_motion_is_not_named_as_if_it_were_called_question_mark():
     messages = [d.message for d in validate_text(text, "x.txt")]
     assert any("this unit's motion (empty) produces" in m for m in messages)
     assert not any("'?'" in m for m in messages)
+
+
+def test_an_unknown_state_is_a_warning_with_did_you_mean():
+    # issue 9: unknown states ('dirty') got no warning; only near misses did
+    ctx = ValidationContext(labels={"bowl": 3, "egg": 9}, states={"clean": 5, "chopped": 4,
+                                                                   "flaked": 2, "whole": 7})
+    text = ("//\nO1\tegg\t1\nS1\tdirty\nS2\tflake\nS3\tchopepd\nS4\twhole\nM1\tcrack\t0:01\t0:02\n"
+            "O1\tegg\t0\nS1\tdirty\n//\n")
+    got = {(d.line, d.code): d.message for d in validate_text(text, "x.txt", ctx)
+           if d.code.startswith("FOON3")}
+    assert got == {
+        (3, "FOON304"): "state 'dirty' is not in the known vocabulary (and 1 more time in this "
+                        "file); check its spelling; if it is a new state, add it to the "
+                        "universal FOON",
+        (4, "FOON304"): "state 'flake' is not in the known vocabulary; did you mean 'flaked'; "
+                        "if it is a new state, add it to the universal FOON",
+        (5, "FOON302"): "state 'chopepd' is not in the known vocabulary but 'chopped' is; did "
+                        "you mean 'chopped'?",
+    }
+    assert not any(d.code == "FOON304" for d in validate_text(text, "x.txt"))  # no vocabulary
+    assert all(d.severity.value == "warning" for d in validate_text(text, "x.txt", ctx))

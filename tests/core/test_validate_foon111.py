@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
 import subprocess
 import sys
 
@@ -139,13 +141,13 @@ def test_universal_foon_findings(universal_file, universal_context):
     assert not [d for d in own if d.code in ("FOON301", "FOON302")]
 
 
-def test_foon111_against_the_universal_vocabulary(foon111, universal_context):
+def test_foon111_against_the_universal_vocabulary(foon111, universal_file, universal_context):
     files, _ = expand_paths([foon111])
     vocab = []
     for f in files:
         vocab.extend(d for d in validate(read_file(f, f.name), universal_context)
                      if d.code.startswith("FOON3"))
-    assert {(d.path, d.line, d.code) for d in vocab if d.code != "FOON303"} == {
+    assert {(d.path, d.line, d.code) for d in vocab if d.code not in ("FOON303", "FOON304")} == {
         ("0050-scrambled_eggs_with_bacon-cheese.txt", 119, "FOON301"),  # 'wipe' is not rated
         ("0004-pancake_batter.txt", 37, "FOON302"),  # eggshell / egg shell
         ("0009-potato_salad.txt", 223, "FOON302"),
@@ -154,4 +156,13 @@ def test_foon111_against_the_universal_vocabulary(foon111, universal_context):
     }
     hints = {d.message.rsplit("'", 2)[1] for d in vocab if "did you mean" in d.message}
     assert {"tabasco sauce", "cinnamon", "chocolate", "egg white and yolk"} <= hints
+    # FOON304: states FOON.txt never uses, once per state and file; FOON-111's 'clean'
+    # and 'dirty' are among them (FOON.txt has neither)
+    unknown = Counter(d.message.split("'")[1] for d in vocab if d.code == "FOON304")
+    assert unknown["clean"] >= 100 and unknown["dirty"] >= 70 and unknown["with"] >= 70
+    known = {s.label for u in read_file(universal_file, "FOON.txt").subgraph.units
+             for o in (*u.inputs, *u.outputs) for s in o.states}
+    assert not set(unknown) & known
+    assert any("state 'flake' " in d.message and "did you mean 'flaked'" in d.message
+               for d in vocab)
     assert not [d for d in vocab if d.is_error]
