@@ -298,15 +298,18 @@ def _keys_examples() -> list[str]:
     return [f"{k} = {_toml_value(v)}" for k, v in (field.examples or [{}])[0].items()]
 
 
-def config_template() -> str:
-    """The commented ``foon.toml`` that ``foon init`` writes: every setting, its default."""
+def config_template(values: dict[str, dict[str, Any]] | None = None) -> str:
+    """The commented ``foon.toml`` that ``foon init`` writes: every setting, its default
+    (or the value ``values[section][key]`` gives, e.g. ``foon init --universal``)."""
     lines = ["# foon.toml: a FOON annotation workspace.", "#", *_comment(Config.__doc__)]
     defaults = Config()
+    given = values or {}
     for name, model in _sections():
         lines += ["", f"[{name}]", *_comment(model.__doc__)]
-        values = getattr(defaults, name)
+        section = getattr(defaults, name)
         for key, field in model.model_fields.items():
-            lines += [*_comment(field.description), f"{key} = {_toml_value(getattr(values, key))}"]
+            value = given.get(name, {}).get(key, getattr(section, key))
+            lines += [*_comment(field.description), f"{key} = {_toml_value(value)}"]
     keys = Config.model_fields["keys"]
     lines += ["", "[keys]", *_comment(keys.description), "# For example:"]
     lines += [f"# {example}" for example in _keys_examples()]

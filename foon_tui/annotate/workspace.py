@@ -249,12 +249,63 @@ def discover(path: str | Path | None = None, cwd: Path | None = None) -> Workspa
     return demo_workspace()
 
 
-def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = False) -> list[Path]:
-    """Create a workspace; returns what was created. Existing files are kept."""
+EMPTY_VOCABULARY_HINT = (
+    "The universal FOON is empty, so nothing completes and nothing is checked against a "
+    'vocabulary: name a base universal FOON in foon.toml (universal = ["path/to/FOON.txt"] '
+    "under [workspace]), or start the workspace with foon init --universal PATH")
+
+
+def universal_problem(path: Path) -> str | None:
+    """Why ``path`` cannot be a base universal FOON (missing, not a regular file or
+    folder, no functional units in it), else None. Reads it: a folder of FOON files or
+    one FOON file in any dialect."""
+    from ..files import load
+
+    if not path.exists():
+        return "no such file or folder"
+    if not path.is_dir() and (problem := input_problem(path)):
+        return problem.removesuffix("; left out")
+    index, results, _ = load([path])
+    for r in results:
+        for d in r.diagnostics:
+            if d.code in ("FOON100", "FOON111", "FOON112"):  # unreadable, not text
+                return f"{d.message} ({d.path})"
+    if not len(index):
+        return "no functional units found (expected a FOON file such as universal/FOON.txt)"
+    return None
+
+
+def universal_setting(given: str, root: Path, cwd: Path | None = None) -> str:
+    """What ``foon.toml`` in ``root`` says for a universal FOON the user named as
+    ``given`` (from ``cwd``): the text as given when it names the same file from the
+    workspace, else the path relative to the workspace (paths there are relative to it)."""
+    cwd = cwd or Path.cwd()
+    target = Path(given).expanduser()
+    if target.is_absolute():
+        return given
+    here = (cwd / target).resolve()
+    if (root / target).resolve() == here:
+        return given
+    return os.path.relpath(here, root.resolve())
+
+
+def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = False,
+                   universal: str | None = None) -> list[Path]:
+    """Create a workspace; returns what was created. Existing files are kept.
+
+    ``universal``: a base universal FOON as the user named it (from the current folder);
+    it must exist and hold functional units, and is written into ``foon.toml``."""
     root = Path(folder).expanduser()
     config = root / CONFIG_NAME
     if config.exists() and not force:
         raise WorkspaceError(f"{config}: already a workspace (use --force to rewrite foon.toml)")
+    setting = None
+    if universal is not None:
+        if demo:
+            raise WorkspaceError("--universal and --demo: the demo names its own universal FOON")
+        if problem := universal_problem(Path(universal).expanduser()):
+            raise WorkspaceError(f"--universal {universal}: {problem}")
+        setting = universal_setting(universal, root)
     created: list[Path] = []
     for sub in ("subgraphs", "videos", "logs", "kitchens"):
         d = root / sub
@@ -264,7 +315,9 @@ def init_workspace(folder: str | Path, *, demo: bool = False, force: bool = Fals
     from ..atomic import write_atomic
 
     # The demo's own foon.toml names its base universal FOON; a plain workspace starts blank.
-    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else config_template().encode()
+    values = {"workspace": {"universal": [setting]}} if setting is not None else None
+    template = (demo_source() / CONFIG_NAME).read_bytes() if demo else \
+        config_template(values).encode()
     write_atomic(config, template)
     created.append(config)
     ignore = root / ".gitignore"

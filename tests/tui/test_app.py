@@ -112,7 +112,10 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         # a validation error, shown inline with its marker
         await type_in(pilot, ("motion", "end"), "2:3x")
         diags = app.main_screen.editor.check.diagnostics
-        assert [d.code for d in diags] == ["FOON401"]
+        assert [d.code for d in diags if d.is_error] == ["FOON401"]
+        # states the workspace has never used are warned about (FOON304), until saved
+        assert sorted(d.message.split("'")[1] for d in diags if d.code == "FOON304") == \
+            ["chopped", "garnished"]
         assert "FOON401" in str(app.main_screen.editor.query_one("#diagnostics").render())
         motion_marker = next(m for m in app.main_screen.editor.query(".marker")
                              if m.role == ("motion",))
@@ -122,7 +125,7 @@ async def test_add_unit_with_autocomplete_fix_error_save_and_counts_change(tmp_p
         assert (root / EGGS).read_bytes() == before
         # fix it and save
         await type_in(pilot, ("motion", "end"), "2:35")
-        assert app.main_screen.editor.check.diagnostics == []
+        assert [d.code for d in app.main_screen.editor.check.diagnostics] == ["FOON304"] * 2
         assert "-error" not in motion_marker.classes
         await pilot.press("ctrl+s")
         await settle(pilot)

@@ -41,7 +41,7 @@ from ...annotate.journal import Journal, draft_from_json, draft_to_json
 from ...annotate.session import SaveReport, Session
 from ...annotate.state import StateStore, initial_file
 from ...annotate.trust import PlayerLaunch
-from ...annotate.workspace import Workspace
+from ...annotate.workspace import EMPTY_VOCABULARY_HINT, Workspace
 from ...errors import os_reason
 from ...video.marking import MarkRefused
 from ...video.segment import Span, SpanChange
@@ -334,6 +334,8 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
             notify_text(self, p, severity="error", timeout=10)
         self.completions.clear()
         self._refresh_universal()
+        if not len(self.session.index):
+            notify_text(self, EMPTY_VOCABULARY_HINT, severity="warning", timeout=12)
         self.search_pane.set_kitchens(self.session.kitchen_names)
         if self.doc is None:
             self.units_pane.show(None, [], [])
@@ -362,7 +364,9 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
     def _refresh_universal(self) -> None:
         with self.session.lock:
             stats = self.session.index.stats()
-        self.universal.show_counts(stats, self.session.base_files, len(self.session.results))
+        hint = EMPTY_VOCABULARY_HINT if self.session.loaded and not stats.units else None
+        self.universal.show_counts(stats, self.session.base_files, len(self.session.results),
+                                   hint)
 
     # --- documents ---------------------------------------------------------------
     @property

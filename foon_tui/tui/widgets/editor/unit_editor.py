@@ -248,7 +248,8 @@ the list, Enter or → takes the highlighted top suggestion: best match, then th
 shown). Tab and shift+Tab always move between fields; Up/Down go to the row above/below
 when no list is open. **alt+shift+i / m / w / e / u / f** jump to the inputs, motion,
 start, end, outputs, first empty field. Relations are `[object]` or `{a,b}`.
-Diagnostics below the form are those `foon validate` gives this unit in the file.
+Diagnostics below the form are those `foon validate` gives this unit in the file;
+a state the workspace's vocabulary does not have is a FOON304 warning ("did you mean").
 **ctrl+r** puts the unit into the file, **ctrl+s** also saves it.
 With a video, **alt+w** / **alt+e** set the start / end to its playhead (Video keys below).
 

@@ -34,7 +34,9 @@ from. Below: where the selected unit (or search step) was written.
         yield Static("", id="merge-status")
         yield Static("", id="provenance")
 
-    def show_counts(self, stats, base_files: list[str], subgraph_files: int) -> None:
+    def show_counts(self, stats, base_files: list[str], subgraph_files: int,
+                    hint: str | None = None) -> None:
+        """The counts; ``hint`` says what to do about an empty universal FOON."""
         t = Text()
         t.append(f"{stats.units:,}", style="bold")
         t.append(" units  ")
@@ -44,6 +46,8 @@ from. Below: where the selected unit (or search step) was written.
         t.append(" motions\n")
         base = ", ".join(short_path(f) for f in base_files) if base_files else "none"
         t.append(f"base: {base} + {subgraph_files} subgraph files", style="dim")
+        if hint:
+            t.append(f"\n{hint}", style="yellow")
         self.query_one("#counts", Static).update(t)
 
     def show_merge(self, text: Text | str) -> None:
