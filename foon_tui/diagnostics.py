@@ -62,6 +62,8 @@ CODES: dict[str, CodeInfo] = {
     # consistency
     "FOON501": CodeInfo(E, "consistency", "one label with two ids"),
     "FOON502": CodeInfo(E, "consistency", "one id with two labels"),
+    "FOON503": CodeInfo(W, "consistency", "label with another id in another file of the workspace"),
+    "FOON504": CodeInfo(W, "consistency", "id with another label in another file of the workspace"),
 }
 
 

@@ -24,6 +24,8 @@ from .times import Reading
 
 __all__ = [
     "ValidationContext",
+    "WorkspaceIds",
+    "id_table",
     "clock",
     "validate",
     "validate_text",
@@ -568,6 +570,91 @@ class _Checker:
         if len(where) == 1:
             return self.motion_line(where[0])
         return self.object_line(*where)
+
+
+# --- ids across the files of a workspace (FOON503/504) -------------------------------
+
+IdTable = dict[str, dict[str, int]]  # "O"/"S"/"M" -> label -> id
+
+
+def id_table(sub) -> IdTable:
+    """label -> id of an indexed file's objects, states and motions (first sighting
+    wins; empty for an un-indexed file)."""
+    table: IdTable = {"O": {}, "S": {}, "M": {}}
+    if sub.dialect != "indexed":
+        return table
+    objects, states, motions = table["O"], table["S"], table["M"]
+    for u in sub.units:
+        for o in (*u.inputs, *u.outputs):
+            if o.id is not None:
+                objects.setdefault(o.label, o.id)
+            for st in o.states:
+                if st.id is not None:
+                    states.setdefault(st.label, st.id)
+        if u.motion is not None and u.motion.id is not None:
+            motions.setdefault(u.motion.label, u.motion.id)
+    return table
+
+
+class WorkspaceIds:
+    """The ids the other files of a workspace give their labels, to check a file against.
+
+    Within a file FOON501/502 hold one label to one id. Across files ids are only a
+    convention (each file's ids are its own), so a clash there is a warning: FOON503
+    for a label the workspace writes with another id, FOON504 for an id the workspace
+    uses for another label. The first file added decides; each clash is named once per
+    file, at its first line there.
+    """
+
+    def __init__(self) -> None:
+        self.by_label: dict[tuple[str, str], tuple[int, str]] = {}
+        self.by_id: dict[tuple[str, int], tuple[str, str]] = {}
+
+    def __bool__(self) -> bool:
+        return bool(self.by_label)
+
+    def add(self, path: str, table: IdTable) -> None:
+        for kind, labels in table.items():
+            for label, ident in labels.items():
+                self.by_label.setdefault((kind, label), (ident, path))
+                self.by_id.setdefault((kind, ident), (label, path))
+
+    def check(self, result: ParseResult) -> list[Diagnostic]:
+        if not self.by_label or result.subgraph.dialect != "indexed":
+            return []
+        where_of = _Checker(result, None)  # line numbers, worked out only for a clash
+        out: list[Diagnostic] = []
+        seen: set[tuple] = set()
+
+        def see(kind: str, label: str, ident: int | None, where: tuple) -> None:
+            if ident is None or (kind, label, ident) in seen:
+                return
+            seen.add((kind, label, ident))
+            what = _KIND[kind]
+            other = self.by_label.get((kind, label))
+            if other is not None and other[0] != ident and other[1] != result.path:
+                out.append(Diagnostic(
+                    path=result.path, line=where_of._where(where), col=2, code="FOON503",
+                    message=f"{what} '{label}' is {kind}{ident} here but {kind}{other[0]} in "
+                    f"{other[1]}; use {kind}{other[0]}, the id the workspace gives it"))
+            named = self.by_id.get((kind, ident))
+            if named is not None and named[0] != label and named[1] != result.path:
+                out.append(Diagnostic(
+                    path=result.path, line=where_of._where(where), col=2, code="FOON504",
+                    message=f"id {kind}{ident} is {what} '{label}' here but '{named[0]}' in "
+                    f"{named[1]}; one id names one {what} across the workspace, so "
+                    "renumber one of them"))
+
+        for i, u in enumerate(result.subgraph.units):
+            for side, objs in (("in", u.inputs), ("out", u.outputs)):
+                for j, o in enumerate(objs):
+                    see("O", o.label, o.id, (i, side, j, None))
+                    for k, st in enumerate(o.states):
+                        see("S", st.label, st.id, (i, side, j, k))
+                if side == "in" and u.motion is not None:
+                    see("M", u.motion.label, u.motion.id, (i,))
+        out.sort(key=_order)
+        return out
 
 
 def _motion_name(m) -> str:

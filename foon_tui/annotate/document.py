@@ -125,9 +125,9 @@ class IdAllocator:
 
 def file_ids(sub: Subgraph) -> dict[str, dict[str, int]]:
     """label -> id of one indexed file, first seen wins (empty for un-indexed files)."""
-    if sub.dialect != "indexed":
-        return {"O": {}, "S": {}, "M": {}}
-    return IdAllocator(sub).by_label
+    from ..validate import id_table
+
+    return id_table(sub)
 
 
 def combine_ids(per_file) -> dict[str, dict[str, int]]:

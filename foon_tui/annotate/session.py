@@ -15,8 +15,9 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ..diagnostics import Diagnostic
+from ..diagnostics import Diagnostic, sort_key
 from ..index import UniversalIndex
 from ..model import Dialect, KitchenItem, MotionRates, ObjectNode, Provenance
 from ..parse import ParseResult, parse_text, read_file, reading_of
@@ -24,6 +25,9 @@ from ..times import TimeFormat
 from .document import Document, Fingerprint, IdAllocator, changed_on_disk, combine_ids, file_ids
 from .editing import DraftCheck, UnitDraft, check_draft
 from .workspace import Workspace, input_problem
+
+if TYPE_CHECKING:
+    from ..validate import WorkspaceIds
 
 
 @dataclass
@@ -98,6 +102,8 @@ class Session:
         self._context_generation = -1
         self._file_ids: dict[str, dict] = {}  # per subgraph file: label -> id
         self._hints: tuple[int, dict] | None = None
+        self._ws_ids: tuple[tuple, WorkspaceIds] | None = None  # for FOON503/504
+        self._open_ids: dict[str, tuple] = {}  # open file -> (its subgraph, its ids)
         self._seen: dict[str, Fingerprint | None] = {}  # files as read, for refresh()
         self._names: dict[Path, str] = {}  # subgraph path -> display name
         self._predictor = None  # (generation, predict.Predictor), built in a worker
@@ -362,14 +368,41 @@ class Session:
         return doc
 
     def allocator(self, doc: Document) -> IdAllocator | None:
-        return doc.allocator(self.hints)
+        """New ids for ``doc``: the workspace's id for a label it already has, else the
+        next free one across the workspace, unsaved edits of other open files included
+        (two new files never give one new id to two labels)."""
+        with self.lock:
+            others = [d for d in self.documents.values() if d is not doc and d.dirty]
+        if not others:
+            return doc.allocator(self.hints)
+        return doc.allocator(combine_ids([self.hints, *(self._doc_ids(d) for d in others)]))
+
+    def _doc_ids(self, doc: Document) -> dict[str, dict[str, int]]:
+        sub = doc.subgraph
+        hit = self._open_ids.get(doc.display)
+        if hit is None or hit[0] is not sub:
+            hit = self._open_ids[doc.display] = (sub, file_ids(sub))
+        return hit[1]
 
     # --- checking ---------------------------------------------------------
     def check(self, doc: Document, draft: UnitDraft, index: int | None,
               insert_at: int | None = None) -> DraftCheck:
-        """Exactly the diagnostics ``foon validate`` gives the draft's unit, once stored."""
-        return check_draft(doc.subgraph, doc.display, draft, index, self.allocator(doc),
-                           self.context, reading=reading_of(doc.result), insert_at=insert_at)
+        """Exactly the diagnostics ``foon validate`` gives the draft's unit, once stored
+        (with the workspace's other files, for ids that differ from theirs)."""
+        check = check_draft(doc.subgraph, doc.display, draft, index, self.allocator(doc),
+                            self.context, reading=reading_of(doc.result), insert_at=insert_at)
+        ids = self.workspace_ids(doc)
+        if ids and check.file_result is not None:
+            extra = ids.check(check.file_result)
+            if extra:
+                first = check.first_line
+                last = next(b for a, b in check.file_result.unit_spans if a == first)
+                check.diagnostics = sorted(
+                    check.diagnostics + [d for d in extra if first <= d.line <= last],
+                    key=sort_key)
+                check.file_diagnostics = sorted((check.file_diagnostics or []) + extra,
+                                                key=sort_key)
+        return check
 
     def set_times(self, doc: Document, index: int, start: str | None = None,
                   end: str | None = None) -> DraftCheck:
@@ -395,7 +428,23 @@ class Session:
             result = doc.result
         else:
             result = parse_text(doc.text(), doc.display)
-        return result, validate(result, self.context)
+        diags = validate(result, self.context) + self.workspace_ids(doc).check(result)
+        return result, sorted(diags, key=sort_key)
+
+    def workspace_ids(self, doc: Document) -> WorkspaceIds:
+        """The ids the workspace's other files (as saved) give their labels: ``doc`` is
+        checked against them (FOON503/504), as ``foon validate`` checks a folder."""
+        from ..validate import WorkspaceIds
+
+        with self.lock:
+            key = (self.generation, doc.display)
+            if self._ws_ids is None or self._ws_ids[0] != key:
+                ids = WorkspaceIds()
+                for name, table in self._file_ids.items():
+                    if name != doc.display:
+                        ids.add(name, table)
+                self._ws_ids = (key, ids)
+            return self._ws_ids[1]
 
     # --- saving and live merge ---------------------------------------------
     def save(self, doc: Document, *, force: bool = False) -> SaveReport:

@@ -143,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
     from ...files import expand_paths
     from ...parse import read_file
     from ...tables import TableError, load_motion_rates
-    from ...validate import validate
+    from ...validate import WorkspaceIds, id_table, validate
     from ..report import SelectionError, exit_code, parse_selection, render, select
 
     try:
@@ -168,11 +168,16 @@ def run(args: argparse.Namespace) -> int:
         contexts = _Contexts(vocabulary, rates, universal_dir)
         diags = []
         unreadable = False
+        # Files checked together are a workspace: ids that differ across them (FOON503/504)
+        ids = WorkspaceIds() if len(files) > 1 else None
         for f in files:
             result = read_file(f, _shown(f))
             if any(d.code == "FOON100" for d in result.diagnostics):
                 unreadable = True
             diags.extend(validate(result, contexts.for_file(f)))
+            if ids is not None:
+                diags.extend(ids.check(result))
+                ids.add(result.path, id_table(result.subgraph))
     except TableError as exc:
         return _fail(str(exc))
     except _UsageError as exc:
