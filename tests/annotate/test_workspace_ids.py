@@ -97,8 +97,8 @@ def test_foon_validate_of_a_folder_checks_ids_across_its_files(tmp_path, capsys)
     out = capsys.readouterr().out
     assert out.count("FOON503") == 1 and out.count("FOON504") == 1
     assert "0004-foil.txt:4:2: FOON503 object 'bread' is O2 here but O48 in " in out
-    # one file alone is its own workspace
-    assert main(["validate", str(tmp_path / "0004-foil.txt")]) == 0
+    # files named one by one (as the hook names staged files) are each their own
+    assert main(["validate", *(str(f) for f in sorted(tmp_path.glob("*.txt")))]) == 0
     assert "FOON50" not in capsys.readouterr().out
 
 

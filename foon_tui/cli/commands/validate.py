@@ -168,8 +168,10 @@ def run(args: argparse.Namespace) -> int:
         contexts = _Contexts(vocabulary, rates, universal_dir)
         diags = []
         unreadable = False
-        # Files checked together are a workspace: ids that differ across them (FOON503/504)
-        ids = WorkspaceIds() if len(files) > 1 else None
+        # A folder is a workspace: ids that differ across its files (FOON503/504). Files
+        # named one by one (the hook's staged files, any subset) are each their own.
+        ids = WorkspaceIds() if len(files) > 1 and any(Path(p).is_dir() for p in args.paths) \
+            else None
         for f in files:
             result = read_file(f, _shown(f))
             if any(d.code == "FOON100" for d in result.diagnostics):
