@@ -416,7 +416,9 @@ async def test_new_file_in_the_workspace_dialect(tmp_path):
         await settle(pilot)
         text = (root / "subgraphs/0004-toast.txt").read_text()
         # ids follow the workspace: bread is new (O19), sliced is S10 as in tomato_salad.txt
-        assert text == ("# Source:\tvideos/toast.mp4\n//\nO19\tbread\t0\nS10\tsliced\n"
+        # the time syntax chosen in the dialog (m:ss, the default) is the file's header
+        assert text == ("# Source:\tvideos/toast.mp4\n# Times:\tm:ss\n"
+                        "//\nO19\tbread\t0\nS10\tsliced\n"
                         "M14\ttoast\nO19\tbread\t0\nS14\tgolden\n//\n")
         assert "subgraphs/0004-toast.txt" in app.session.results
 
