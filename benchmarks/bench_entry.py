@@ -59,12 +59,12 @@ def workspace(tmp: Path, target: Path) -> Path:
 async def type_file(root: Path, target: Path, *, measure: bool):
     from foon_tui.parse import read_file
     from tests.helpers.app import build, settle
-    from tests.helpers.entry import Annotator
+    from tests.helpers.entry import Annotator, ready
 
     units = read_file(target).subgraph.units
     app = build(root, video=False, journal=False)
     async with app.run_test(size=(160, 48)) as pilot:
-        await settle(pilot)
+        await ready(pilot)
         source = app.main_screen.completions
         labels, motions = source.candidates("labels")[0], source.candidates("motions")[0]
         known = [all(o.label in labels for o in (*u.inputs, *u.outputs))
@@ -82,10 +82,11 @@ async def type_file(root: Path, target: Path, *, measure: bool):
 
 async def replay(root: Path, keys: list[str], saved: Path) -> None:
     from tests.helpers.app import build, send_burst, settle, until
+    from tests.helpers.entry import ready
 
     app = build(root, video=False, journal=False)
     async with app.run_test(size=(160, 48)) as pilot:
-        await settle(pilot)
+        await ready(pilot)
         send_burst(app, keys)
         await until(pilot, lambda: saved.exists() and saved.read_text().count("//") > 0
                     and app.main_screen.doc is not None and not app.main_screen.doc.dirty

@@ -17,6 +17,7 @@ from textual import events
 from textual.app import App
 from textual.widget import AwaitMount
 from textual.widgets import Input
+from textual.widgets.input import Selection
 
 
 class KeyHold(Protocol):
@@ -29,6 +30,13 @@ class KeyHold(Protocol):
 
 def type_into(field: Input, text: str) -> None:
     """What Textual's Input does with a printable key."""
+    if field.select_on_focus and not field.has_focus:
+        # Focused just now (a Tab right before): its Focus event, which selects the
+        # text so that typing replaces it, is still queued. Select now, and keep that
+        # event from selecting again what is typed meanwhile.
+        field.selection = Selection(0, len(field.value))
+        field.select_on_focus = False
+        field.call_later(setattr, field, "select_on_focus", True)  # after the Focus
     field._restart_blink()
     selection = field.selection
     if selection.is_empty:

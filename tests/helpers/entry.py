@@ -5,7 +5,9 @@ app has: it never pastes and never opens the reference file. For each unit it st
 from whichever is closer, a blank unit (ctrl+n) or the previous unit's outputs (alt+p);
 it walks the form with the cheapest of Tab, shift+Tab, Up/Down and the jump keys; in a
 field it types until the highlighted suggestion is the word it wants and takes it with
-Enter, else it types the word out; structure comes from alt+i, alt+o, alt+s and alt+x.
+Enter, else it types the word out; after the motion it takes the universal FOON's
+proposal for the outputs (alt+h, again for the next) when that leaves less to type;
+structure comes from alt+i, alt+o, alt+s and alt+x.
 It looks at the screen between keys, as a person does, and records every key, so the
 same keys can be replayed as one burst to show none lands elsewhere.
 
@@ -20,7 +22,13 @@ from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from foon_tui.annotate.editing import ObjectDraft, UnitDraft, chain_draft, draft_from_unit
+from foon_tui.annotate.editing import (
+    ObjectDraft,
+    UnitDraft,
+    chain_draft,
+    draft_from_unit,
+    object_draft,
+)
 from foon_tui.model import FunctionalUnit
 from foon_tui.parse import read_file
 from foon_tui.tui.keymap import MOVE
@@ -55,6 +63,17 @@ def unit_bytes(path: Path) -> list[int]:
     if current is not None and current > 3:
         chunks.append(current)
     return chunks
+
+
+async def ready(pilot) -> None:
+    """The workspace loaded and the universal FOON indexed for prediction (its worker
+    starts after the load: keys typed before it ends get other suggestions)."""
+    from tests.helpers.app import settle, until
+
+    await settle(pilot)
+    await until(pilot, lambda: pilot.app.session.predictor is not None, "the predictor",
+                timeout=120)
+    await settle(pilot)
 
 
 @dataclass
@@ -155,7 +174,24 @@ class Annotator:
         await self._side("in", want.inputs)
         await self.goto(("motion", "label"))
         await self.set_text(want.motion)
+        await self.take_proposal(want)
         await self._side("out", want.outputs)
+
+    async def take_proposal(self, want: UnitDraft) -> None:
+        """The universal FOON's whole outputs for these inputs and motion (the key again:
+        the next proposal), when the closest one leaves less to type than the outputs
+        as they are."""
+        ed = self.editor
+        proposals = getattr(ed, "proposals", list)()
+        if not proposals or not all(o.blank for o in ed.draft.outputs):
+            return
+        have = UnitDraft(outputs=ed.draft.outputs)
+        costs = [distance(UnitDraft(outputs=[object_draft(o, keep=False) for o in p.outputs]),
+                          UnitDraft(outputs=want.outputs)) for p in proposals]
+        best = min(range(len(costs)), key=lambda i: (costs[i] + i, i))
+        if costs[best] + best < distance(have, UnitDraft(outputs=want.outputs)):
+            for _ in range(best + 1):
+                await self.press(ed.proposal_key)
 
     def _objs(self, side: str) -> list[ObjectDraft]:
         d = self.editor.draft

@@ -8,7 +8,7 @@ import pytest
 
 from foon_tui.parse import read_file
 from tests.helpers.app import build, demo_copy, send_burst, settle, until
-from tests.helpers.entry import Annotator, file_shapes
+from tests.helpers.entry import Annotator, file_shapes, ready
 
 pytestmark = pytest.mark.asyncio
 
@@ -31,7 +31,7 @@ async def test_the_driver_types_a_unit_and_its_burst_gives_the_same_file(tmp_pat
     root = demo_copy(tmp_path, "slow")
     app = build(root, video=False, journal=False)
     async with app.run_test(size=(160, 48)) as pilot:
-        await settle(pilot)
+        await ready(pilot)
         who = Annotator(pilot)
         await who.new_file("tiny.txt")
         await who.enter_units(read_file(reference).subgraph.units)
@@ -44,7 +44,7 @@ async def test_the_driver_types_a_unit_and_its_burst_gives_the_same_file(tmp_pat
     burst = again / "subgraphs" / "tiny.txt"
     app = build(again, video=False, journal=False)
     async with app.run_test(size=(160, 48)) as pilot:
-        await settle(pilot)
+        await ready(pilot)
         send_burst(app, who.entry.keys)
         await until(pilot, lambda: burst.exists() and "fill" in burst.read_text(), "the save")
         await settle(pilot)
