@@ -2,7 +2,8 @@
 
 Adds a unit through the keyboard, saves it and checks the file; then edits,
 kills the app with SIGKILL and checks that the next start offers the journal
-back; then marks a unit's motion against a real mpv and checks the saved file.
+back; then marks a unit's motion against a real mpv and checks the saved file; and
+enters a whole unit with one send-keys (no pause between keys) and checks the file.
 Needs tmux (and mpv, ffmpeg for the last; CI installs them); skipped without
 them, failed under CI=true.
 """
@@ -346,3 +347,30 @@ def test_segment_two_units_while_the_clip_plays_and_fill_them_in(session):
     while t.alive() and time.monotonic() < end:
         time.sleep(0.2)
     assert not t.alive()
+
+
+def test_enter_a_whole_unit_at_full_tmux_speed(session):
+    """One send-keys with every key of a unit, no pause anywhere: opening the file,
+    chaining, jumps (alt+shift letters arrive as ESC + capital right behind the next
+    keys), suggestions taken with Enter, a new input, Down to its state, the save."""
+    t = session
+    path = t.root / EGGS
+    t.start()
+    t.wait_for("Unit 1 of 4")  # loaded: the keys below are for the app, not its start
+    t.run("send-keys", "-t", t.name,
+          "C-o", "scram", "Enter", "F2", "End",
+          "M-p", "spri", "Enter",  # chained: the cursor in the motion; take 'sprinkle'
+          "M-W", "2:28", "M-E", "2:35",  # jump to start, to end
+          "M-U", "egg", "Tab", "Tab", "garnished",  # to the first output; its state
+          "M-i", "chives", "Down", "chopped",  # a new input, Down to its state row
+          "C-s")
+    end = time.monotonic() + 30
+    while "chives" not in path.read_text() and time.monotonic() < end:
+        time.sleep(0.2)
+    text = path.read_text()
+    screen = t.screen()
+    assert "\tsprinkle\t2:28\t2:35\n" in text, screen
+    unit = text.split("//\n")[-2]
+    assert "\tegg\t0\nS" in unit and "\tgarnished\n" in unit, unit
+    assert "\tchives\t0\nS" in unit and "\tchopped\n" in unit, unit
+    assert "^" not in text  # no ESC read as a circumflex
