@@ -4,7 +4,7 @@ Adds a unit through the keyboard, saves it and checks the file; then edits,
 kills the app with SIGKILL and checks that the next start offers the journal
 back; then marks a unit's motion against a real mpv and checks the saved file; and
 enters a whole unit with one send-keys (no pause between keys) and checks the file.
-Needs tmux (and mpv, ffmpeg for the last; CI installs them); skipped without
+Needs tmux (and mpv, ffmpeg for the mpv one; CI installs them); skipped without
 them, failed under CI=true.
 """
 
