@@ -142,10 +142,10 @@ def _read_entry(path: Path, key: str, files: list[Path], blobs: list[bytes],
         results, objects = _decode(doc, blobs)
         if [r.path for r in results] != [str(f) for f in files]:
             return None
-        index = _decode_index(doc["index"], results)
+        index = _decode_index(doc.pop("index"), results)
         from .search.prepared import PreparedFoon
 
-        PreparedFoon.from_data(index, doc["prepared"], objects)  # the search takes it
+        PreparedFoon.from_data(index, doc.pop("prepared"), objects)  # the search takes it
     except (ValueError, TypeError, KeyError, IndexError, AttributeError):
         return None  # corrupt, truncated or not ours: rebuilt from the files
     return index, results
@@ -167,7 +167,9 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
     # anything of the wrong shape raises, which makes the entry a miss.
     # Column by column, each checked in C; the constructors still check every label.
     none = type(None)
-    rows = doc["states"]
+    # Each table is taken out of the document as it is read, so its JSON form goes while
+    # the next is built (at a million units the document alone is gigabytes).
+    rows = doc.pop("states")
     labels, idents, related, ingredients, raws = (
         all_of(column, *kinds) for column, kinds in zip(
             zip(*rows) if rows else ((),) * 5,
@@ -177,7 +179,7 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
     states = [State(label, ident, rel if rel is None else tuple(rel),
                     ing if ing is None else tuple(ing), raw)
               for label, ident, rel, ing, raw in zip(labels, idents, related, ingredients, raws)]
-    rows = doc["objects"]
+    rows = doc.pop("objects")
     labels, idents, flags, categories, marks, state_rows, raws = (
         all_of(column, *kinds) for column, kinds in zip(
             zip(*rows) if rows else ((),) * 7,
@@ -195,8 +197,9 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
         fpath = text(f["path"])
         provs: dict[tuple, Provenance] = {}
         units = []
-        rows = f["units"]
+        rows = f.pop("units")
         ins_rows, ms, outs_rows, prov_rows = zip(*rows) if rows else ((),) * 4
+        del rows
         ins_rows, outs_rows = (rows_below(r, len(objects)) for r in (ins_rows, outs_rows))
         ms = all_below(ms, len(motions) + 1, offset=1)  # -1: no motion
         for prov in prov_rows:
@@ -221,7 +224,7 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
         )
         diags = [Diagnostic(path=fpath, line=opt_int(a), col=opt_int(b), code=text(c), message=text(d))
                  for a, b, c, d in f["diagnostics"]]
-        spans = rows_below(f["spans"], 1 << 62)
+        spans = rows_below(f.pop("spans"), 1 << 62)
         lines = f["text_lines"]
         if type(lines) is bool:  # the file's own lines (most files), or none
             lines = decoded(blob) if lines else []  # split on first use

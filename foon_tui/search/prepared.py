@@ -92,10 +92,11 @@ class PreparedFoon:
         p.version = 0
         p._reset()
         units = list(index)
-        rows = data["views"]
+        rows = data.pop("views")  # each part goes once read: the next is built in its room
         labels, states, ingredients, containers = (
             all_of(column, *kinds) for column, kinds in zip(
                 zip(*rows) if rows else ((),) * 4, ((str,), (list,), (list,), (str, type(None)))))
+        del rows
         for lists in (states, ingredients):
             all_of(chain.from_iterable(lists), str)
         # tuple.__new__ makes the named tuples without their Python-level __new__.
@@ -116,17 +117,17 @@ class PreparedFoon:
                 by_label[label] = [n]
             else:
                 hit.append(n)
-        pairs = rows_below(data["nodes"], max(len(nodes), n_views))
+        pairs = rows_below(data.pop("nodes"), max(len(nodes), n_views))
         if pairs and max(i for i, _ in pairs) >= len(nodes) or pairs and max(
                 n for _, n in pairs) >= n_views or not set(map(len, pairs)) <= {2}:
             raise ValueError("node numbers out of range")
         p._node_memo = {id(nodes[i]): (nodes[i], n) for i, n in pairs}
-        p.producers = rows_below(data["producers"], len(units), list)
+        p.producers = rows_below(data.pop("producers"), len(units), list)
         p.unit_in, p.unit_out, p.unit_makes = (
-            rows_below(data[f], n_views) for f in ("unit_in", "unit_out", "unit_makes"))
-        (p.weight,) = rows_below([data["weight"]], INF, list)
+            rows_below(data.pop(f), n_views) for f in ("unit_in", "unit_out", "unit_makes"))
+        (p.weight,) = rows_below([data.pop("weight")], INF, list)
         p.bundles = [tuple((below(k, INF), text(label)) for k, label in b) if b else ()
-                     for b in data["bundles"]]
+                     for b in data.pop("bundles")]
         p.units = units
         p.motion = [u.motion.label if u.motion is not None else "" for u in units]
         if len(p.producers) != n_views or not all(
