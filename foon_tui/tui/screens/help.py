@@ -20,7 +20,7 @@ FOCUS_RULES = [
     ("After alt+i / alt+o / alt+d: the new object's label; alt+s: the new state; "
      "alt+x: the row above"),
     ("After ctrl+n or Enter on a unit: the first input's label; alt+p: the first empty "
-     "field (relations are optional)"),
+     "field (relations are optional); alt+h: the first output's label"),
     "Undo, redo and a save leave the cursor where it is",
 ]
 
