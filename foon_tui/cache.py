@@ -56,7 +56,7 @@ from .shapes import (
     text,
 )
 
-FORMAT = "foon-tui-parse-cache/2"
+FORMAT = "foon-tui-parse-cache/3"
 SUFFIX = ".foon-cache.json"
 
 
@@ -139,10 +139,11 @@ def _read_entry(path: Path, key: str, files: list[Path], blobs: list[bytes],
                 or header.get("digest") != hashlib.blake2b(body).hexdigest()):
             return None
         doc = orjson.loads(body)
-        results, objects = _decode(doc, blobs)
+        names = [*all_of(doc.pop("names"), str), None]  # file names and sources
+        results, objects = _decode(doc, blobs, names)
         if [r.path for r in results] != [str(f) for f in files]:
             return None
-        index = _decode_index(doc.pop("index"), results)
+        index = _decode_index(doc.pop("index"), results, names)
         from .search.prepared import PreparedFoon
 
         PreparedFoon.from_data(index, doc.pop("prepared"), objects)  # the search takes it
@@ -151,18 +152,28 @@ def _read_entry(path: Path, key: str, files: list[Path], blobs: list[bytes],
     return index, results
 
 
-def _decode_index(rows: list, results: list[ParseResult]) -> UniversalIndex:
+def _decode_index(rows: list, results: list[ParseResult], names: list[str | None],
+                  ) -> UniversalIndex:
     """The index as it was written: its units (each a file's unit) and their copies."""
     units, copies = [], []
     for row in rows:
         unit = results[row[0]].subgraph.units[row[1]]
         units.append(unit)
         copies.append(unit.provenance if len(row) == 2 else tuple(
-            Provenance(opt_text(a), opt_int(b), opt_text(c)) for a, b, c in row[2]))
+            _provenance(names, a, b, c) for a, b, c in row[2]))
     return UniversalIndex.of_distinct(units, copies)
 
 
-def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[ObjectNode]]:
+def _provenance(names: list[str | None], a, b, c) -> Provenance:
+    """A provenance row: file and source by their number in the names (-1: none)."""
+    limit = len(names) - 1  # names ends in the None that -1 stands for
+    if type(a) is not int or type(c) is not int or not (-1 <= a < limit and -1 <= c < limit):
+        raise ValueError("name number out of range")
+    return Provenance(names[a], opt_int(b), names[c])
+
+
+def _decode(doc: dict, blobs: list[bytes], names: list[str | None],
+            ) -> tuple[list[ParseResult], list[ObjectNode]]:
     # The digest already rules out damage; the constructors still check every label, and
     # anything of the wrong shape raises, which makes the entry a miss.
     # Column by column, each checked in C; the constructors still check every label.
@@ -206,7 +217,7 @@ def _decode(doc: dict, blobs: list[bytes]) -> tuple[list[ParseResult], list[Obje
             for a, b, c in prov:
                 key = (a, b, c)
                 if key not in provs:
-                    provs[key] = Provenance(opt_text(a), opt_int(b), opt_text(c))
+                    provs[key] = _provenance(names, a, b, c)
         motions_or_none = [*motions, None]  # [-1] is None
         units = [FunctionalUnit(tuple([objects[i] for i in ins]), motions_or_none[m],
                                 tuple([objects[i] for i in outs]),
@@ -277,6 +288,16 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                             [state(s) for s in o.states], o.raw])
         return n
 
+    names: dict[str, int] = {}  # file names and sources of provenance, each once
+
+    def name(text: str | None) -> int:
+        if text is None:
+            return -1
+        n = names.get(text)
+        if n is None:
+            n = names[text] = len(names)
+        return n
+
     def motion(m: Motion | None) -> int:
         if m is None:
             return -1
@@ -301,7 +322,8 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
             "final_newline": sub.final_newline,
             "provenance_comments": sub.provenance_comments,
             "units": [[[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
-                       [[p.file, p.line, p.source] for p in u.provenance]] for u in sub.units],
+                       [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
+                      for u in sub.units],
             "spans": r.unit_spans,
             "diagnostics": [[d.line, d.col, d.code, d.message] for d in r.diagnostics],
             # Most files' lines are read again from their bytes (at hand for the key).
@@ -313,9 +335,9 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
     for u in index:  # each stored unit is one of the files' units; its copies, when several
         copies = index.provenance(u)
         rows.append([*where[id(u)]] if copies == u.provenance else
-                    [*where[id(u)], [[p.file, p.line, p.source] for p in copies]])
+                    [*where[id(u)], [[name(p.file), p.line, name(p.source)] for p in copies]])
     return {"states": st_rows, "objects": ob_rows, "motions": mo_rows, "files": files,
-            "index": rows, "prepared": prepared.to_data(objects)}
+            "index": rows, "prepared": prepared.to_data(objects), "names": list(names)}
 
 
 def _write_entry(path: Path, key: str, results: list[ParseResult], blobs: list[bytes],

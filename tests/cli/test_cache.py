@@ -102,7 +102,7 @@ def test_a_changed_file_is_a_new_entry(tmp_path, xdg):
 
 @pytest.mark.parametrize("damage", ["truncate", "flip", "garbage", "foreign", "wrong types",
                                     "empty", "prepared out of range", "index out of range",
-                                    "prepared too short"])
+                                    "prepared too short", "name out of range"])
 def test_damaged_or_foreign_entries_are_ignored_and_rebuilt(tmp_path, xdg, damage):
     f = tmp_path / "a.txt"
     f.write_text("//\nO\tegg\nS\twhole\nM\tcrack\nO\tegg\nS\tcracked\n//\n")
@@ -131,6 +131,8 @@ def test_damaged_or_foreign_entries_are_ignored_and_rebuilt(tmp_path, xdg, damag
             doc["prepared"]["unit_in"][0] = [10 ** 6]
         elif damage == "index out of range":
             doc["index"][0] = [0, 7]
+        elif damage == "name out of range":
+            doc["files"][0]["units"][0][3][0][0] = -2  # would wrap round to another name
         else:
             doc["prepared"]["weight"] = []
         body = json.dumps(doc).encode()
