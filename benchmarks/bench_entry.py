@@ -81,16 +81,24 @@ async def type_file(root: Path, target: Path, *, measure: bool):
 
 
 async def replay(root: Path, keys: list[str], saved: Path) -> None:
-    from tests.helpers.app import build, send_burst, settle, until
+    import time
+
+    from tests.helpers.app import build, send_burst, settle
     from tests.helpers.entry import ready
 
     app = build(root, video=False, journal=False)
     async with app.run_test(size=(160, 48)) as pilot:
         await ready(pilot)
         send_burst(app, keys)
-        await until(pilot, lambda: saved.exists() and saved.read_text().count("//") > 0
-                    and app.main_screen.doc is not None and not app.main_screen.doc.dirty
-                    and not app.main_screen.saving, "the burst's save", timeout=120)
+        main = app.main_screen
+        deadline = time.monotonic() + 300
+        # a plain sleep, not pilot.pause: with hundreds of keys queued, waiting for the
+        # screen to be idle times out on a loaded machine
+        while not (saved.exists() and saved.read_text().count("//") > 0
+                   and main.doc is not None and not main.doc.dirty and not main.saving):
+            if time.monotonic() > deadline:
+                raise AssertionError(f"the burst's save of {saved.name} never came")
+            await asyncio.sleep(0.05)
         await settle(pilot)
 
 
