@@ -243,6 +243,23 @@ def context_at(text: str, cursor: int) -> Context | None:
     return Context("labels", _skip(text, start, cursor), cursor, side, outputs_empty=empty)
 
 
+def typed_so_far(text: str, cursor: int) -> tuple[list[ObjectDraft], str]:
+    """(inputs, motion) typed before ``cursor``, for predictions while the line is being
+    typed: what does not parse yet counts as not typed."""
+    try:
+        _, arrows = _brackets(text, cursor)
+        inputs = _side(text[:arrows[0]], 0) if arrows else []
+    except QuickError:
+        return [], ""
+    motion = ""
+    if len(arrows) >= 2:
+        try:
+            motion = _motion(text[arrows[0] + 1:arrows[1]], arrows[0] + 1)[0]
+        except QuickError:
+            pass
+    return inputs, motion
+
+
 def _skip(text: str, start: int, end: int) -> int:
     while start < end and text[start] == " ":
         start += 1

@@ -95,6 +95,10 @@ EDITOR: list[KeySpec] = [
             "Fill the outputs with the universal FOON's proposal for these inputs and this "
             "motion (shown beside Outputs; again: the next one); the cursor goes to the "
             "first output", show=False, priority=True),  # the Outputs heading shows it
+    KeySpec("quick-entry", "alt+shift+q", "quick_entry", "Quick line",
+            "Type a whole unit on one line, e.g. bread[whole] + knife^ > slice > "
+            "bread[sliced] (Enter makes it a new unit; Esc leaves the line)", show=False,
+            priority=True),
     KeySpec("revert-unit", "alt+r", "revert", "Revert",
             "Throw away the edits to this unit since it was last applied", show=False,
             priority=True),

@@ -110,3 +110,14 @@ def test_an_object_written_back_as_the_line_writes_it():
     assert [draft_text(o) for o in d.outputs] == ["egg^[beaten, in [bowl]]", "pan"]
     again = parse_quick("a > m > " + " + ".join(draft_text(o) for o in d.outputs))
     assert again.outputs == d.outputs
+
+
+def test_what_is_typed_so_far_for_predictions():
+    from foon_tui.annotate.quick import typed_so_far
+
+    text = "egg[whole] + bowl[empty] > crack > "
+    inputs, motion = typed_so_far(text, len(text))
+    assert [(o.label, o.states[0].label) for o in inputs] == [("egg", "whole"), ("bowl", "empty")]
+    assert motion == "crack"
+    assert typed_so_far("egg[whole] + bowl[empty] > cr", 29)[1] == ""  # not past it yet
+    assert typed_so_far("egg[whole > x", 13) == ([], "")  # not parseable yet

@@ -120,3 +120,60 @@ async def test_a_label_taken_from_the_list_brings_its_usual_states(tmp_path):
         await pilot.press("ctrl+u", *"toma", "enter")
         await settle(pilot)
         assert [s.label for s in ed.draft.inputs[1].states] == ["sliced"]
+
+
+async def test_a_unit_typed_on_the_quick_entry_line_with_completion_inside_it(tmp_path):
+    root = demo_copy(tmp_path)
+    before = (root / TEA).read_text()
+    app = build(root, video=False)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        ed = app.main_screen.editor
+        box = app.main_screen.query_one("#suggestions")
+        line = ed.query_one("#quick")
+        assert not line.display  # until asked for
+        ed.focus_first()
+        await pilot.press("alt+shift+q")
+        await pilot.pause()
+        assert line.display and app.focused is line
+        # a bad line: one message naming the column, nothing made, the text kept
+        await pilot.press(*"egg[whole > crack > egg", "escape", "enter")
+        await pilot.pause()
+        notes = [str(n.message) for n in app._notifications]
+        assert any(n.startswith("Quick entry: col 4: '[' is never closed") for n in notes), notes
+        assert line.value == "egg[whole > crack > egg" and line.cursor_position == 3
+        assert ed.index is not None  # still the unit it showed
+        await pilot.press("end", "ctrl+u")
+        await pilot.press(*"egg[wh")  # completes inside the line: a state here
+        await pilot.pause()
+        assert box.current() == "whole"
+        await pilot.press("enter", *"] + bo")
+        await pilot.pause()
+        assert box.current() == "bowl"
+        await pilot.press("enter", *"[empty] > ")
+        await pilot.pause()
+        assert box.current() == "crack"  # the motion these inputs lead to
+        assert "1 file with these inputs" in str(box.render())
+        await pilot.press("enter", *" @ 0:01-0:03 > ")
+        await pilot.pause()
+        proposal = "bowl[contains {egg}] + egg[cracked, in [bowl]]"
+        assert box.current() == proposal  # the whole outputs, as one suggestion
+        await pilot.press("enter")
+        await pilot.pause()
+        assert line.value == "egg[whole] + bowl[empty] > crack @ 0:01-0:03 > " + proposal
+        await pilot.press("enter")  # the unit, in the form; the line is free again
+        await settle(pilot)
+        assert line.value == "" and app.focused is line
+        d = ed.draft
+        assert ed.index is None and (d.motion, d.start, d.end) == ("crack", "0:01", "0:03")
+        assert [o.label for o in d.outputs] == ["bowl", "egg"]
+        await pilot.press("escape")  # leaves the line for the form
+        await pilot.pause()
+        assert not line.display and app.focused.path == ("in", 0, None, "label")
+        await pilot.press("ctrl+s")
+        await until(pilot, lambda: (root / TEA).read_text() != before, "the save")
+        await settle(pilot)
+    assert re.search(r"//\nO\d+\tegg\t0\nS\d+\twhole\nO\d+\tbowl\t0\nS\d+\tempty\n"
+                     r"M\d+\tcrack\t0:01\t0:03\nO\d+\tbowl\t0\nS\d+\tcontains\t\{egg\}\n"
+                     r"O\d+\tegg\t0\nS\d+\tcracked\nS\d+\tin\t\[bowl\]\n//\n",
+                     (root / TEA).read_text())

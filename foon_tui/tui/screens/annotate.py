@@ -149,6 +149,7 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         # The panes are kept by name: the screen is their one owner.
         self.units_pane = SubgraphPane(id="units-pane")
         self.editor = UnitEditor(source=self.completions, id="editor")
+        self.editor.on_quick_unit = self._quick_unit
         self.universal = UniversalPane(id="universal")
         self.search_pane = SearchPane(source=self.completions, id="search")
         yield Static("", id="title-bar")
@@ -673,6 +674,17 @@ class AnnotateScreen(HandOnActions, VideoActions, Screen):
         at = (selected + 1) if selected is not None else len(self.doc.units)
         await self.editor.new_unit(at, focus=("in", 0, None, "label"))
         self.update_title()
+
+    async def _quick_unit(self, draft) -> bool:
+        """A quick-entry line's unit: a new unit after the selected one, as ctrl+n makes
+        (the unit being edited applied first); the cursor stays in the line."""
+        if not self._writable() or not self._leave_draft():
+            return False
+        selected = self._selected_now()
+        at = (selected + 1) if selected is not None else len(self.doc.units)
+        await self.editor.new_unit(at, draft)
+        self.update_title()
+        return True
 
     async def action_from_previous(self) -> None:
         if not self._writable():

@@ -271,7 +271,7 @@ class CompletingInput(Input):
         super()._watch_value(value)
         # Typing opens the list; a value set by code (loading a unit) does not.
         if self.focused_now and not self._suppress:
-            if self.kind == "relation":
+            if self.kind in ("relation", "quick"):
                 self._stale = True
                 self.call_later(self._refresh_stale)  # it needs the moved cursor
             else:

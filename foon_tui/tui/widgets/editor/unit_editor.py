@@ -123,6 +123,105 @@ class FieldInput(CompletingInput):
         await self._after_accept()
 
 
+class QuickEntry(CompletingInput):
+    """The quick-entry line (:mod:`foon_tui.annotate.quick`): a whole unit on one line,
+    completing inside it like the form's fields; Enter makes the unit."""
+
+    PLACEHOLDER = "bread[whole] + knife^ > slice @ 0:12-0:20 > bread[sliced]   (Enter: the unit)"
+
+    def __init__(self, editor: UnitEditor) -> None:
+        super().__init__(kind="quick", source=editor, placeholder=self.PLACEHOLDER,
+                         compact=True, id="quick")
+        self.editor = editor
+
+    def _quick_context(self):
+        from ....annotate.quick import context_at
+
+        return context_at(self.value, self.cursor_position)
+
+    def _token(self) -> tuple[int, int]:
+        c = self._quick_context()
+        return (c.start, c.end) if c is not None else (self.cursor_position,) * 2
+
+    def _proposal_texts(self) -> dict[str, int]:
+        from ....annotate.editing import object_draft
+        from ....annotate.quick import draft_text, typed_so_far
+
+        inputs, motion = typed_so_far(self.value, self.cursor_position)
+        return {" + ".join(draft_text(object_draft(o, keep=False)) for o in p.outputs): p.files
+                for p in self.editor.proposals(inputs, motion)} if motion else {}
+
+    def candidates(self) -> Candidates:
+        c = self._quick_context()
+        if c is None or c.kind == "time":
+            return {}, []
+        if c.outputs_empty:  # nothing typed after the motion: whole proposals
+            texts = self._proposal_texts()
+            return texts, list(texts)
+        return self.editor.candidates(c.kind)
+
+    def predictions(self) -> dict[str, str]:
+        from ....annotate.quick import typed_so_far
+
+        c = self._quick_context()
+        if c is None or c.kind != "motions":
+            return {}
+        return self.editor.motion_notes(typed_so_far(self.value, self.cursor_position)[0])
+
+    def notes(self, items: list[str]) -> dict[str, str]:
+        c = self._quick_context()
+        if c is None or c.kind != "labels" or c.outputs_empty:
+            return {}
+        return self.editor.label_notes(items, c.side)
+
+    def accept(self, choice: str) -> None:
+        c = self._quick_context()
+        if c is None:
+            return
+        text = self.value
+        end = c.end
+        while end < len(text) and text[end] not in "+>[]{},^@":  # the rest of the word
+            end += 1
+        if c.kind == "labels" and not c.outputs_empty and not text[end:].lstrip().startswith(
+                ("[", "^")):
+            usual = self.editor.usual_states(choice, c.side)
+            if usual is not None:  # its usual states come with it
+                choice += "[" + ", ".join(s.label + (f" {relation_text(s)}" if
+                                                     relation_text(s) else "")
+                                          for s in usual.states) + "]"
+        tail = text[end:]
+        self.set_quietly(text[:c.start] + choice + tail)
+        self.cursor_position = c.start + len(choice)
+        self.close_suggestions()
+
+    async def action_submit(self) -> None:
+        from ....annotate.quick import QuickError, parse_quick
+
+        if self._accept_open():
+            return
+        text = self.value
+        try:
+            draft = parse_quick(text)
+        except QuickError as exc:
+            self.cursor_position = min(exc.col - 1, len(text))
+            self.notify(f"Quick entry: {exc}", severity="error", markup=False, timeout=8)
+            return
+        if await self.editor.quick_unit(draft) and self.value == text:
+            self.set_quietly("")  # done: the line is free for the next unit
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "complete_close":
+            return True  # Escape with no list open leaves the line
+        return super().check_action(action, parameters)
+
+    def action_complete_close(self) -> None:
+        if self._open_list() is not None:
+            self.close_suggestions()
+            return
+        self.display = False  # what is typed stays for next time
+        self.editor.focus_first()
+
+
 class MovedBox(Checkbox):
     """The indexed dialect's motion flag, shown as the file writes it: 1 or 0."""
 
@@ -263,6 +362,17 @@ proposal), and the cursor goes to the first output's label (selected: type to re
 it, Tab to keep it); it never replaces outputs you typed. A label taken from the list
 brings the states it has in at least half of its uses on that side (shown as
 `+ states`), into rows with nothing typed; the cursor stays in the label.
+
+**Quick-entry line** (**alt+shift+q**; Esc leaves it): a whole unit on one line,
+`bread[whole] + knife^[clean] > slice @ 0:12-0:20 > bread[sliced] + knife[clean]`:
+inputs `>` motion `>` outputs; objects joined by `+`, states in `[ ]` separated by `,`,
+a state's related objects `[x]` or ingredients `{a,b}` as in a file (`in [bowl]`,
+`contains {salt,egg}`), `^` after a label: it moves (flag 1), `*` after the motion:
+composite, `@ start-end` its times. It completes as the fields do (labels with their
+usual states, predicted motions; right after the last `>`, the whole proposed outputs).
+Enter makes it a new unit after the selected one (the unit being edited is applied
+first, as ctrl+n does) and empties the line, where the cursor stays; a line that is not
+a unit gets one message naming the column, and the cursor goes there.
 """
 
     def __init__(self, *, source: CompletionSource | None = None,
@@ -282,11 +392,17 @@ brings the states it has in at least half of its uses on that side (shown as
         self._blocks_version = 0
         self._last_build: asyncio.Future | None = None
         self.proposal_key = "alt+h"  # the take-proposal key as remapped (set by the screen)
+        # Makes a quick-entry line's draft the unit being edited (the screen sets it: it
+        # applies the unit being edited first, as ctrl+n does); True when it did.
+        self.on_quick_unit = None
         self._taken_proposal: tuple | None = None  # (signature, index, outputs as taken)
 
     # --- layout ----------------------------------------------------------
     def compose(self) -> ComposeResult:
         yield Static("No file open", id="editor-title")
+        quick = QuickEntry(self)
+        quick.display = False  # until asked for (quick-entry key)
+        yield quick
         yield Static("Inputs", classes="section")
         yield Vertical(id="inputs")
         yield Static("Motion", classes="section")
@@ -317,22 +433,37 @@ brings the states it has in at least half of its uses on that side (shown as
     def predictor(self):
         return self.session.predictor if self.session is not None else None
 
-    def input_keys(self) -> list:
-        """The identities of the inputs typed so far (objects without a label left out)."""
+    def input_keys(self, inputs: list[ObjectDraft] | None = None) -> list:
+        """The identities of the inputs typed so far (objects without a label left out);
+        the form's, or those of ``inputs`` (the quick-entry line's)."""
         keys = [object_key(o.label, [(s.label, s.relation) for s in o.states])
-                for o in self.draft.inputs]
+                for o in (self.draft.inputs if inputs is None else inputs)]
         return [k for k in keys if k is not None]
 
-    def predicted_motions(self, limit: int = 5):
+    def predicted_motions(self, inputs: list[ObjectDraft] | None = None, limit: int = 5):
         p = self.predictor
-        return p.motions(self.input_keys(), limit=limit) if p is not None else []
+        return p.motions(self.input_keys(inputs), limit=limit) if p is not None else []
 
-    def proposals(self) -> list[Proposal]:
+    def proposals(self, inputs: list[ObjectDraft] | None = None,
+                  motion: str | None = None) -> list[Proposal]:
         """Whole outputs for the motion typed after these inputs, most files first."""
         p = self.predictor
         if p is None:
             return []
-        return p.outputs(self.input_keys(), self.draft.motion)
+        return p.outputs(self.input_keys(inputs), self.draft.motion if motion is None else motion)
+
+    def motion_notes(self, inputs: list[ObjectDraft] | None = None) -> dict[str, str]:
+        """The predicted motions, each with why: ``2 files with these inputs``."""
+        word = {EXACT: "with these inputs", LABELS: "with these labels"}
+        return {m.motion: f"{m.files} file{'s' * (m.files != 1)} "
+                          f"{word.get(m.tier, 'with similar inputs')}"
+                for m in self.predicted_motions(inputs)}
+
+    def usual_states(self, label: str, side: str):
+        """The states ``label`` usually has on ``side``, when usual enough to fill in."""
+        p = self.predictor
+        found = p.states(label, side, limit=1) if p is not None else []
+        return found[0] if found and found[0].usual and found[0].states else None
 
     def _usual(self, path: Path, label: str | None = None):
         p = self.predictor
@@ -353,10 +484,7 @@ brings the states it has in at least half of its uses on that side (shown as
         """What leads the field's list: the motions units with these inputs use; in a
         state field, the states the object's label usually has on its side."""
         if kind == "motions":
-            word = {EXACT: "with these inputs", LABELS: "with these labels"}
-            return {m.motion: f"{m.files} file{'s' * (m.files != 1)} "
-                              f"{word.get(m.tier, 'with similar inputs')}"
-                    for m in self.predicted_motions()}
+            return self.motion_notes()
         if kind == "states":
             typed = {s.label for s in self._objs(path[0])[path[1]].states}
             out: dict[str, str] = {}
@@ -369,13 +497,17 @@ brings the states it has in at least half of its uses on that side (shown as
 
     def field_notes(self, path: Path, kind: str, items: list[str]) -> dict[str, str]:
         """Beside each label offered: the states it usually has on this side."""
-        if kind != "labels" or self.predictor is None or len(path) != 4:
+        if kind != "labels" or len(path) != 4:
             return {}
+        return self.label_notes(items, path[0])
+
+    def label_notes(self, items: list[str], side: str) -> dict[str, str]:
+        """Beside each label offered: the states taking it fills in (``+ whole``)."""
         notes = {}
         for item in items:
-            usual = self._usual(path, item)
-            if usual and usual[0].usual and usual[0].states:
-                notes[item] = f"+ {usual[0].describe()}"  # what taking it fills in
+            usual = self.usual_states(item, side)
+            if usual is not None:
+                notes[item] = f"+ {usual.describe()}"
         return notes
 
     def suggestion_taken(self, path: Path, choice: str) -> asyncio.Future | None:
@@ -389,12 +521,12 @@ brings the states it has in at least half of its uses on that side (shown as
         if j >= len(objs) or any(s.label.strip() or s.relation.strip()
                                  for s in objs[j].states):
             return None
-        usual = self._usual(path, choice)
-        if not usual or not usual[0].usual or not usual[0].states:
+        usual = self.usual_states(choice, side)
+        if usual is None:
             return None
         obj = objs[j]
         rows = len(obj.states)
-        filled = [StateDraft(st.label, relation_text(st)) for st in usual[0].states]
+        filled = [StateDraft(st.label, relation_text(st)) for st in usual.states]
         obj.states = filled + obj.states[len(filled):]
         for k, st in enumerate(filled[:rows]):  # the rows there are: set as if typed
             for f, value in (("state", st.label), ("relation", st.relation)):
@@ -473,6 +605,18 @@ brings the states it has in at least half of its uses on that side (shown as
         self._taken_proposal = (self._proposal_signature(), i,
                                 [o.copy() for o in self.draft.outputs])
         await self._structure_changed(("out", 0, None, "label"))
+
+    async def quick_unit(self, draft: UnitDraft) -> bool:
+        if self.on_quick_unit is None or self.read_only:
+            return False
+        return bool(await self.on_quick_unit(draft))
+
+    def action_quick_entry(self) -> None:
+        """Show the quick-entry line and put the cursor in it (Escape leaves it)."""
+        line = self.query_one(QuickEntry)
+        if not line.display:
+            line.display = True
+        self.screen.set_focus(line)
 
     def predictor_ready(self) -> None:
         """A new predictor: show what it proposes for the unit being typed."""
@@ -810,7 +954,7 @@ brings the states it has in at least half of its uses on that side (shown as
     # --- actions -------------------------------------------------------------
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         edits = {"add_object", "add_state", "duplicate_object", "remove_row", "toggle_moved",
-                 "take_proposal"}
+                 "take_proposal", "quick_entry"}
         return not (self.read_only and action in edits)
 
     async def action_add_object(self, side: str) -> None:
