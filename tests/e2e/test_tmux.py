@@ -161,7 +161,8 @@ def test_add_a_unit_and_save_in_a_real_terminal(session):
     t.type("egg")
     t.keys("Escape", "Tab", "Tab")
     t.type("garnished")
-    t.wait_for("no problems")
+    # a state the demo has never used: a warning (FOON304), which does not stop the save
+    t.wait_for("FOON304 state 'garnished'")
     t.keys("C-s")
     text = wait_file(t.root / EGGS, "sprinkle")
     assert "M14\tsprinkle\t2:28\t2:35\n" in text
