@@ -29,8 +29,8 @@ import orjson
 
 from . import __version__
 from .diagnostics import Diagnostic
-from .errors import FoonError
-from .files import expand_paths, load
+from .errors import FoonError, paused_gc
+from .files import expand_paths, indexed, load
 from .index import UniversalIndex
 from .limits import read_input
 from .model import (
@@ -44,7 +44,7 @@ from .model import (
     TimePoint,
     TimeSpan,
 )
-from .parse import ParseResult, decoded, file_lines
+from .parse import ParseResult, decoded, file_lines, parse_data
 from .shapes import (
     all_below,
     all_of,
@@ -115,7 +115,10 @@ def load_cached(paths: Iterable[str | Path], *, use_cache: bool = True,
     if hit is not None:
         index, results = hit
         return index, results, missing
-    index, results, missing = load(paths)
+    # Parse the very bytes that were hashed: a file changed since is never kept under this key.
+    with paused_gc():
+        results = [parse_data(b, str(f)) for f, b in zip(files, blobs)]
+        index = indexed(results)
     from .search.prepared import PreparedFoon
 
     prepared = PreparedFoon(index)  # what the search builds next, built here to be kept

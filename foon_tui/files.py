@@ -61,7 +61,14 @@ def load(paths: Iterable[str | Path],
     # Loading makes many small objects and no cycles; pausing the cyclic GC halves the time.
     with paused_gc():
         results = [read_file(f) for f in sorted(set(files), key=str)]
-        index = UniversalIndex()
-        for r in results:
-            index.extend(r.subgraph.units if keep is None else keep(r))
-    return index, results, missing
+        return indexed(results, keep), results, missing
+
+
+def indexed(results: list[ParseResult],
+            keep: Callable[[ParseResult], Iterable[FunctionalUnit]] | None = None,
+            ) -> UniversalIndex:
+    """One deduplicated index of the units of ``results`` (``keep`` picks them per file)."""
+    index = UniversalIndex()
+    for r in results:
+        index.extend(r.subgraph.units if keep is None else keep(r))
+    return index

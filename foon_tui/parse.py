@@ -188,9 +188,14 @@ def read_file(path: str | Path, display: str | None = None) -> ParseResult:
         diag = Diagnostic(path=shown, line=1, col=1, code="FOON100",
                           message=f"cannot read {what}: {reason}")
         return ParseResult(shown, Subgraph(), [diag], [], [])
-    if str(path).endswith(".json"):
-        return _parse_json(data, shown)
-    return parse_bytes(data, shown)
+    return parse_data(data, shown)
+
+
+def parse_data(data: bytes, path: str) -> ParseResult:
+    """Parse a file's bytes already read, in the form its name says (JSON or text)."""
+    if path.endswith(".json"):
+        return _parse_json(data, path)
+    return parse_bytes(data, path)
 
 
 def _parse_json(data: bytes, path: str) -> ParseResult:

@@ -100,6 +100,26 @@ def test_a_changed_file_is_a_new_entry(tmp_path, xdg):
     assert len(_entries(xdg)) == 2
 
 
+def test_a_file_saved_while_loading_is_never_kept_under_its_old_key(tmp_path, xdg, monkeypatch):
+    f = tmp_path / "a.txt"
+    crack = "//\nO\tegg\nM\tcrack\nO\tegg\nS\tcracked\n//\n"
+    f.write_text(crack)
+    real = cache.entry_key
+
+    def key_then_save(files, blobs):
+        key = real(files, blobs)
+        f.write_text("//\nO\tegg\nM\tboil\nO\tegg\nS\tboiled\n//\n")  # an editor saves now
+        return key
+
+    monkeypatch.setattr(cache, "entry_key", key_then_save)
+    index, _, _ = cache.load_cached([f])
+    monkeypatch.setattr(cache, "entry_key", real)
+    assert [u.motion.label for u in index] == ["crack"]  # what was hashed is what was parsed
+    f.write_text(crack)
+    index, _, _ = cache.load_cached([f])  # a hit on that entry
+    assert [u.motion.label for u in index] == ["crack"]
+
+
 @pytest.mark.parametrize("damage", ["truncate", "flip", "garbage", "foreign", "wrong types",
                                     "empty", "prepared out of range", "index out of range",
                                     "prepared too short", "name out of range"])
