@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 
 from .diagnostics import Diagnostic
 from .limits import MAX_FUZZY_CHARS
@@ -557,14 +557,8 @@ class _Checker:
                           f"id {kind}{ident} is {what} '{label}' here but '{other}' on "
                           f"line {line0}; one id names one {what}, so renumber one of them")
 
-        for i, u in enumerate(units):
-            for side, objs in (("in", u.inputs), ("out", u.outputs)):
-                for j, o in enumerate(objs):
-                    see("O", o.label, o.id, (i, side, j, None))
-                    for k, s in enumerate(o.states):
-                        see("S", s.label, s.id, (i, side, j, k))
-                if side == "in" and u.motion is not None:
-                    see("M", u.motion.label, u.motion.id, (i,))
+        for site in _id_sites(units):
+            see(*site)
 
     def _where(self, where: tuple) -> int:
         if len(where) == 1:
@@ -645,16 +639,24 @@ class WorkspaceIds:
                     f"{named[1]}; one id names one {what} across the workspace, so "
                     "renumber one of them"))
 
-        for i, u in enumerate(result.subgraph.units):
-            for side, objs in (("in", u.inputs), ("out", u.outputs)):
-                for j, o in enumerate(objs):
-                    see("O", o.label, o.id, (i, side, j, None))
-                    for k, st in enumerate(o.states):
-                        see("S", st.label, st.id, (i, side, j, k))
-                if side == "in" and u.motion is not None:
-                    see("M", u.motion.label, u.motion.id, (i,))
+        for site in _id_sites(result.subgraph.units):
+            see(*site)
         out.sort(key=_order)
         return out
+
+
+def _id_sites(units) -> Iterator[tuple[str, str, int | None, tuple]]:
+    """Every id-bearing node of ``units`` in file order, as (kind, label, id, where):
+    where is (unit, side, object, state or None) for objects and states, (unit,) for a
+    motion, the form :meth:`_Checker._where` turns into a line."""
+    for i, u in enumerate(units):
+        for side, objs in (("in", u.inputs), ("out", u.outputs)):
+            for j, o in enumerate(objs):
+                yield "O", o.label, o.id, (i, side, j, None)
+                for k, s in enumerate(o.states):
+                    yield "S", s.label, s.id, (i, side, j, k)
+            if side == "in" and u.motion is not None:
+                yield "M", u.motion.label, u.motion.id, (i,)
 
 
 def _motion_name(m) -> str:

@@ -32,18 +32,7 @@ from typing import Any, Literal
 
 from ..annotate.config import VideoSection
 from ..annotate.trust import PlayerLaunch
-from .locate import (  # re-exported: the video pane imports them from here
-    LOG_SUFFIXES_BESIDE,
-    LOG_SUFFIXES_IN_LOG_DIRS,
-    VIDEO_SUFFIXES,
-    VideoChoice,
-    expand,
-    find_timelog,
-    find_video,
-    list_media,
-    list_videos,
-    source_candidates,
-)
+from .locate import VideoChoice, expand
 from .marking import MarkRefused
 from .mpv.ipc import MpvClient, MpvError
 from .mpv.process import (

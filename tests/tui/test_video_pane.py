@@ -28,7 +28,7 @@ from foon_tui.tui.widgets.video.actions import VideoActions
 from foon_tui.tui.widgets.video.keys import VIDEO, VIDEO_MODE
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
-from foon_tui.video.controller import find_timelog, find_video, source_candidates
+from foon_tui.video.locate import find_timelog, find_video, source_candidates
 from foon_tui.video.mpv.process import MpvProcess, make_private_dir
 from tests.helpers.app import notices, until
 from tests.helpers.binaries import make_clip, require_binary

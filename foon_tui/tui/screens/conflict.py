@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from rich.text import Text
 from textual.app import ComposeResult
-from textual.containers import Horizontal, Vertical, VerticalScroll
-from textual.widgets import Button, Static
+from textual.containers import VerticalScroll
+from textual.widgets import Static
 
 from ...annotate.conflicts import MergeResult
 from .dialogs import Choice
@@ -46,15 +46,11 @@ class ConflictDialog(Choice):
         super().__init__(title, body, choices, dialog_id="conflict-dialog")
         self.diff = diff
 
-    def compose(self) -> ComposeResult:
-        with Vertical(classes="dialog conflict"):
-            yield Static(Text(self.title_text, style="bold"), classes="dialog-title")
-            yield Static(self.body, classes="dialog-body")
-            with VerticalScroll(id="conflict-diff"):
-                yield Static(diff_view(self.diff))
-            with Horizontal(classes="buttons"):
-                for answer, label, variant in self.choices:
-                    yield Button(label, variant=variant, id=f"choice-{answer}")
+    dialog_classes = "dialog conflict"
+
+    def compose_detail(self) -> ComposeResult:
+        with VerticalScroll(id="conflict-diff"):
+            yield Static(diff_view(self.diff))
 
 
 def conflict_dialog(display: str, copy_name: str, diff: str = "",

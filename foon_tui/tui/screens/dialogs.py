@@ -27,13 +27,20 @@ class Choice(ModalScreen[str]):
         self.body = body
         self.choices = choices
 
+    dialog_classes = "dialog"
+
     def compose(self) -> ComposeResult:
-        with Vertical(classes="dialog"):
+        with Vertical(classes=self.dialog_classes):
             yield Static(Text(self.title_text, style="bold"), classes="dialog-title")
             yield Static(self.body, classes="dialog-body")
+            yield from self.compose_detail()
             with Horizontal(classes="buttons"):
                 for answer, label, variant in self.choices:
                     yield Button(label, variant=variant, id=f"choice-{answer}")
+
+    def compose_detail(self) -> ComposeResult:
+        """What a kind of dialog shows between its body and its buttons (default: nothing)."""
+        yield from ()
 
     def on_mount(self) -> None:
         self.set_focus(self.query(Button).first())

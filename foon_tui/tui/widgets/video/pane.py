@@ -32,17 +32,15 @@ from textual.widgets import Static
 from ....annotate.config import VideoSection
 from ....annotate.trust import PlayerLaunch
 from ....times import Reading, TimeFormat, format_clock
-from ....video.controller import (
+from ....video.controller import PlayerState, VideoController, VideoError
+from ....video.locate import (
     LOG_SUFFIXES_IN_LOG_DIRS,
-    PlayerState,
-    VideoController,
-    VideoError,
+    VideoChoice,
     find_timelog,
-    find_video,
     list_media,
     list_videos,
+    resolve_video,
 )
-from ....video.locate import VideoChoice, resolve_video
 from ....video.marking import (
     MarkRefused,
     check_end,
