@@ -179,6 +179,14 @@ def _decode(doc: dict, blobs: list[bytes], names: list[str | None],
             ) -> tuple[list[ParseResult], list[ObjectNode]]:
     # The digest already rules out damage; the constructors still check every label, and
     # anything of the wrong shape raises, which makes the entry a miss.
+    objects, motions = _decode_nodes(doc)
+    motions_or_none = [*motions, None]  # [-1] is None
+    results = [_decode_file(f, blob, names, objects, motions_or_none)
+               for f, blob in zip(doc["files"], blobs, strict=True)]
+    return results, objects
+
+
+def _decode_nodes(doc: dict) -> tuple[list[ObjectNode], list[Motion]]:
     # Column by column, each checked in C; the constructors still check every label.
     none = type(None)
     # Each table is taken out of the document as it is read, so its JSON form goes while
@@ -206,48 +214,48 @@ def _decode(doc: dict, blobs: list[bytes], names: list[str | None],
     motions = [Motion(label, opt_int(ident), boolean(composite), tuple(map(_span, spans)),
                       _form(form), opt_text(raw))
                for label, ident, composite, form, raw, spans in doc["motions"]]
-    results = []
-    for f, blob in zip(doc["files"], blobs, strict=True):
-        fpath = text(f["path"])
-        provs: dict[tuple, Provenance] = {}
-        units = []
-        rows = f.pop("units")
-        ins_rows, ms, outs_rows, prov_rows = zip(*rows) if rows else ((),) * 4
-        del rows
-        ins_rows, outs_rows = (rows_below(r, len(objects)) for r in (ins_rows, outs_rows))
-        ms = all_below(ms, len(motions) + 1, offset=1)  # -1: no motion
-        for prov in prov_rows:
-            for a, b, c in prov:
-                key = (a, b, c)
-                if key not in provs:
-                    provs[key] = _provenance(names, a, b, c)
-        motions_or_none = [*motions, None]  # [-1] is None
-        units = [FunctionalUnit(tuple([objects[i] for i in ins]), motions_or_none[m],
-                                tuple([objects[i] for i in outs]),
-                                tuple([provs[(a, b, c)] for a, b, c in prov]))
-                 for ins, m, outs, prov in zip(ins_rows, ms, outs_rows, prov_rows)]
-        layout = f["layout"]
-        sub = Subgraph(
-            dialect=f["dialect"],
-            headers=tuple(Header(text(t), opt_text(k), opt_text(v)) for t, k, v in f["headers"]),
-            units=tuple(units),
-            layout=None if layout is None else all_of(layout, str),
-            newline="\r\n" if f["newline"] == "\r\n" else "\n",
-            final_newline=boolean(f["final_newline"]),
-            provenance_comments=boolean(f["provenance_comments"]),
-        )
-        diags = [Diagnostic(path=fpath, line=opt_int(a), col=opt_int(b), code=text(c), message=text(d))
-                 for a, b, c, d in f["diagnostics"]]
-        spans = rows_below(f.pop("spans"), 1 << 62)
-        lines = f["text_lines"]
-        if type(lines) is bool:  # the file's own lines (most files), or none
-            lines = decoded(blob) if lines else []  # split on first use
-        else:
-            lines = list(all_of(lines, str))
-        if len(spans) != len(units) or not set(map(len, spans)) <= {2}:
-            raise ValueError("not a parse of this file")
-        results.append(ParseResult(fpath, sub, diags, spans, lines))
-    return results, objects
+    return objects, motions
+
+
+def _decode_file(f: dict, blob: bytes, names: list[str | None], objects: list[ObjectNode],
+                 motions_or_none: list[Motion | None]) -> ParseResult:
+    fpath = text(f["path"])
+    provs: dict[tuple, Provenance] = {}
+    rows = f.pop("units")
+    ins_rows, ms, outs_rows, prov_rows = zip(*rows) if rows else ((),) * 4
+    del rows
+    ins_rows, outs_rows = (rows_below(r, len(objects)) for r in (ins_rows, outs_rows))
+    ms = all_below(ms, len(motions_or_none), offset=1)  # -1: no motion
+    for prov in prov_rows:
+        for a, b, c in prov:
+            key = (a, b, c)
+            if key not in provs:
+                provs[key] = _provenance(names, a, b, c)
+    units = [FunctionalUnit(tuple([objects[i] for i in ins]), motions_or_none[m],
+                            tuple([objects[i] for i in outs]),
+                            tuple([provs[(a, b, c)] for a, b, c in prov]))
+             for ins, m, outs, prov in zip(ins_rows, ms, outs_rows, prov_rows)]
+    layout = f["layout"]
+    sub = Subgraph(
+        dialect=f["dialect"],
+        headers=tuple(Header(text(t), opt_text(k), opt_text(v)) for t, k, v in f["headers"]),
+        units=tuple(units),
+        layout=None if layout is None else all_of(layout, str),
+        newline="\r\n" if f["newline"] == "\r\n" else "\n",
+        final_newline=boolean(f["final_newline"]),
+        provenance_comments=boolean(f["provenance_comments"]),
+    )
+    diags = [Diagnostic(path=fpath, line=opt_int(a), col=opt_int(b), code=text(c), message=text(d))
+             for a, b, c, d in f["diagnostics"]]
+    spans = rows_below(f.pop("spans"), 1 << 62)
+    lines = f["text_lines"]
+    if type(lines) is bool:  # the file's own lines (most files), or none
+        lines = decoded(blob) if lines else []  # split on first use
+    else:
+        lines = list(all_of(lines, str))
+    if len(spans) != len(units) or not set(map(len, spans)) <= {2}:
+        raise ValueError("not a parse of this file")
+    return ParseResult(fpath, sub, diags, spans, lines)
 
 
 def _span(s) -> TimeSpan:
@@ -313,26 +321,8 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                               s.end.seconds, s.end.assumed, s.separator] for s in m.spans]])
         return n
 
-    files = []
-    for r, blob in zip(results, blobs, strict=True):
-        sub = r.subgraph
-        files.append({
-            "path": r.path,
-            "dialect": sub.dialect,
-            "headers": [[h.text, h.key, h.value] for h in sub.headers],
-            "layout": sub.layout,
-            "newline": sub.newline,
-            "final_newline": sub.final_newline,
-            "provenance_comments": sub.provenance_comments,
-            "units": [[[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
-                       [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
-                      for u in sub.units],
-            "spans": r.unit_spans,
-            "diagnostics": [[d.line, d.col, d.code, d.message] for d in r.diagnostics],
-            # Most files' lines are read again from their bytes (at hand for the key).
-            "text_lines": (True if r.text_lines and r.text_lines == file_lines(decoded(blob))[0]
-                           else r.text_lines or False),
-        })
+    files = [_encode_file(r, blob, obj, motion, name)
+             for r, blob in zip(results, blobs, strict=True)]
     where = {id(u): (f, k) for f, r in enumerate(results) for k, u in enumerate(r.subgraph.units)}
     rows = []
     for u in index:  # each stored unit is one of the files' units; its copies, when several
@@ -341,6 +331,28 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                     [*where[id(u)], [[name(p.file), p.line, name(p.source)] for p in copies]])
     return {"states": st_rows, "objects": ob_rows, "motions": mo_rows, "files": files,
             "index": rows, "prepared": prepared.to_data(objects), "names": list(names)}
+
+
+def _encode_file(r: ParseResult, blob: bytes, obj, motion, name) -> dict:
+    """One file's entry; ``obj``, ``motion`` and ``name`` number the nodes and names."""
+    sub = r.subgraph
+    return {
+        "path": r.path,
+        "dialect": sub.dialect,
+        "headers": [[h.text, h.key, h.value] for h in sub.headers],
+        "layout": sub.layout,
+        "newline": sub.newline,
+        "final_newline": sub.final_newline,
+        "provenance_comments": sub.provenance_comments,
+        "units": [[[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
+                   [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
+                  for u in sub.units],
+        "spans": r.unit_spans,
+        "diagnostics": [[d.line, d.col, d.code, d.message] for d in r.diagnostics],
+        # Most files' lines are read again from their bytes (at hand for the key).
+        "text_lines": (True if r.text_lines and r.text_lines == file_lines(decoded(blob))[0]
+                       else r.text_lines or False),
+    }
 
 
 def _write_entry(path: Path, key: str, results: list[ParseResult], blobs: list[bytes],

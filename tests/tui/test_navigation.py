@@ -3,12 +3,8 @@ lands after each action (issue 9). Also the editor header after undo and a file 
 
 from __future__ import annotations
 
-import pytest
-
 from foon_tui.tui.terminal import AltKeyParser
 from tests.helpers.app import build, demo_copy, settle
-
-pytestmark = pytest.mark.asyncio
 
 EGGS = "subgraphs/scrambled_eggs.txt"
 
