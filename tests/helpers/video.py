@@ -3,6 +3,8 @@ the commands they sent, and waiting for a clip to load."""
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
 from typing import Any
 
 from textual.widgets import Input
@@ -10,7 +12,8 @@ from textual.widgets import Input
 from foon_tui.times import Reading, TimeFormat
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.video.marking import MarkRefused
-from tests.helpers.app import until
+from tests.helpers.app import demo_copy, until
+from tests.helpers.binaries import require_binary
 
 
 class FieldsTarget:
@@ -54,3 +57,11 @@ async def press(pilot, pane: VideoPane, *keys: str) -> None:
 async def loaded(pilot, pane: VideoPane) -> None:
     await until(pilot, lambda: pane.state.connected and pane.state.loaded
                 and pane.state.duration and pane.state.time_pos is not None, "the clip to load")
+
+
+def demo_with_clip(tmp_path: Path, clip: Path) -> Path:
+    """A demo workspace whose green-tea file plays ``clip`` (linked, not copied) in mpv."""
+    require_binary("mpv")
+    root = demo_copy(tmp_path)
+    os.link(clip, root / "videos" / "green_tea.mp4")
+    return root

@@ -20,7 +20,8 @@ from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
 from tests.helpers.app import build, demo_copy, settle
-from tests.helpers.binaries import make_clip, require_binary
+from tests.helpers.binaries import make_clip
+from tests.helpers.video import demo_with_clip
 
 pytestmark = pytest.mark.mpv
 
@@ -36,10 +37,7 @@ def clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture
 def workspace(tmp_path: Path, clip: Path) -> Path:
-    require_binary("mpv")
-    root = demo_copy(tmp_path)
-    os.link(clip, root / "videos" / "green_tea.mp4")
-    return root
+    return demo_with_clip(tmp_path, clip)
 
 
 def set_video_config(root: Path, **values: object) -> None:

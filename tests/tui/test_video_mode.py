@@ -5,7 +5,6 @@ the editor's fields, never for a fixed time."""
 from __future__ import annotations
 
 import itertools
-import os
 import re
 from pathlib import Path
 
@@ -14,8 +13,8 @@ import pytest
 from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane, VideoStatus
 from tests.helpers.app import build, demo_copy, settle, type_in, until
-from tests.helpers.binaries import make_clip, require_binary
-from tests.helpers.video import loaded
+from tests.helpers.binaries import make_clip
+from tests.helpers.video import demo_with_clip, loaded
 
 pytestmark = pytest.mark.mpv
 
@@ -30,10 +29,7 @@ def clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture
 def workspace(tmp_path: Path, clip: Path) -> Path:
-    require_binary("mpv")
-    root = demo_copy(tmp_path)
-    os.link(clip, root / "videos" / "green_tea.mp4")
-    return root
+    return demo_with_clip(tmp_path, clip)
 
 
 async def ready(pilot) -> VideoPane:
