@@ -86,8 +86,10 @@ class FoonApp(OrderedKeysApp):
     def get_driver_class(self):
         driver = super().get_driver_class()
         if driver.__name__ == "LinuxDriver":  # a real terminal (tests run headless)
-            from .terminal import AltKeyDriver
-
+            try:  # built on Textual's private parser: a Textual without it keeps its own
+                from .terminal import AltKeyDriver
+            except (ImportError, AttributeError):
+                return driver
             return AltKeyDriver
         return driver
 
