@@ -147,8 +147,8 @@ def _value_class(cls):
 
 
 def _store(self, *values) -> None:
-    """Set a new value's fields, in ``FIELDS`` order, and clear its caches (twice the cost
-    of setting them one by one, which the classes the parser builds by the thousand do)."""
+    """Set a new value's fields, in ``FIELDS`` order, and clear its caches (for the classes
+    built now and then; those the parser builds by the thousand fill in their slots class)."""
     cls = type(self)
     for f, v in zip(cls.FIELDS, values):
         _set(self, f, v)
@@ -180,12 +180,20 @@ def _label(cls: str, label) -> str:
     return label
 
 
+# The classes the parser builds by the thousand hold their slots in a plain base class.
+# Their __init__ fills a new value in as that class, with plain assignments (a third of
+# the cost of object.__setattr__ each: 0.38 instead of 0.94 µs for an object node), then
+# gives it its own class back, whose __setattr__ refuses every change.
+class _StateSlots:
+    __slots__ = ("label", "id", "related", "ingredients", "raw", "_key")
+
+
 @_value_class
-class State(Value):
+class State(_StateSlots, Value):
     """One state of an object, e.g. ``chopped``, ``in [bowl]``, ``contains {salt,pepper}``."""
 
     FIELDS = ("label", "id", "related", "ingredients", "raw")
-    __slots__ = (*FIELDS, "_key")
+    __slots__ = ()
     _CACHES = ("_key",)
 
     def __init__(self, label: str, id: int | None = None,
@@ -193,12 +201,15 @@ class State(Value):
                  ingredients: tuple[str, ...] | None = None, raw: str | None = None) -> None:
         if related is not None and ingredients is not None:
             raise ValueError("a state has either [related objects] or {ingredients}, not both")
-        _set(self, "label", _label("state", label))  # one by one: about 5 per unit
-        _set(self, "id", id)
-        _set(self, "related", None if related is None else tuple(related))
-        _set(self, "ingredients", None if ingredients is None else tuple(ingredients))
-        _set(self, "raw", raw)
-        _set(self, "_key", None)
+        cls = self.__class__
+        _set(self, "__class__", _StateSlots)
+        self.label = _label("state", label)
+        self.id = id
+        self.related = None if related is None else tuple(related)
+        self.ingredients = None if ingredients is None else tuple(ingredients)
+        self.raw = raw
+        self._key = None
+        self.__class__ = cls
 
     @_cached_key
     def key(self) -> StateKey:
@@ -218,30 +229,47 @@ def state_text(s: State) -> str:
     return s.label
 
 
+class _ObjectNodeSlots:
+    __slots__ = ("label", "id", "motion_flag", "category", "marked", "states", "raw", "_key",
+                 "_memo")
+
+
 @_value_class
-class ObjectNode(Value):
+class ObjectNode(_ObjectNodeSlots, Value):
     """An object node: label, ordered states and, in the indexed dialect, its slot's flags."""
 
     FIELDS = ("label", "id", "motion_flag", "category", "marked", "states", "raw")
-    __slots__ = (*FIELDS, "_key", "_memo")
+    __slots__ = ()
     _CACHES = ("_key", "_memo")
 
     def __init__(self, label: str, id: int | None = None, motion_flag: bool | None = None,
                  category: str | None = None, marked: bool = False,
                  states: tuple[State, ...] = (), raw: str | None = None) -> None:
-        _set(self, "label", _label("object", label))  # one by one: about 5 per unit
-        _set(self, "id", id)
-        _set(self, "motion_flag", motion_flag)
-        _set(self, "category", category)
-        _set(self, "marked", marked)
-        _set(self, "states", tuple(states))
-        _set(self, "raw", raw)
-        _set(self, "_key", None)
-        _set(self, "_memo", None)
+        cls = self.__class__
+        _set(self, "__class__", _ObjectNodeSlots)
+        self.label = _label("object", label)
+        self.id = id
+        self.motion_flag = motion_flag
+        self.category = category
+        self.marked = marked
+        self.states = tuple(states)
+        self.raw = raw
+        self._key = None
+        self._memo = None
+        self.__class__ = cls
 
     @_cached_key
     def key(self) -> ObjectKey:
-        return intern_key((self.label, tuple(sorted([s.key for s in self.states]))))
+        states = self.states  # most objects have one or two states: no list, no sort
+        if len(states) == 1:
+            s = states[0]
+            keys: tuple = (s._key or s.key,)
+        elif states:
+            keys = tuple(sorted([s._key or s.key for s in states]))
+        else:
+            keys = ()
+        k = (self.label, keys)
+        return _KEYS.get(k) or intern_key(k)
 
     def memo(self) -> dict:
         """Per-node store for values derived from it (renderings); a copy starts empty."""
@@ -275,77 +303,108 @@ class TimePoint(Value):
         return self.seconds is not None
 
 
+class _TimeSpanSlots:
+    __slots__ = ("start", "end", "separator")
+
+
 @_value_class
-class TimeSpan(Value):
+class TimeSpan(_TimeSpanSlots, Value):
     FIELDS = ("start", "end", "separator")
-    __slots__ = FIELDS
+    __slots__ = ()
 
     def __init__(self, start: TimePoint, end: TimePoint,
                  separator: Literal[",", "-"] = ",") -> None:
-        _set(self, "start", start)  # one by one, not by _store: once per motion
-        _set(self, "end", end)
-        _set(self, "separator", separator)
+        cls = self.__class__
+        _set(self, "__class__", _TimeSpanSlots)
+        self.start = start
+        self.end = end
+        self.separator = separator
+        self.__class__ = cls
+
+
+class _MotionSlots:
+    __slots__ = ("label", "id", "composite", "spans", "time_form", "raw")
 
 
 @_value_class
-class Motion(Value):
+class Motion(_MotionSlots, Value):
     """The motion node of a unit."""
 
     FIELDS = ("label", "id", "composite", "spans", "time_form", "raw")
-    __slots__ = FIELDS
+    __slots__ = ()
 
     def __init__(self, label: str, id: int | None = None, composite: bool = False,
                  spans: tuple[TimeSpan, ...] = (),
                  time_form: Literal["none", "columns", "angle", "assumed"] = "none",
                  raw: str | None = None) -> None:
-        _set(self, "label", _label("motion", label))  # one by one: once per unit
-        _set(self, "id", id)
-        _set(self, "composite", composite)
-        _set(self, "spans", tuple(spans))
-        _set(self, "time_form", time_form)
-        _set(self, "raw", raw)
+        cls = self.__class__
+        _set(self, "__class__", _MotionSlots)
+        self.label = _label("motion", label)
+        self.id = id
+        self.composite = composite
+        self.spans = tuple(spans)
+        self.time_form = time_form
+        self.raw = raw
+        self.__class__ = cls
+
+
+class _ProvenanceSlots:
+    __slots__ = ("file", "line", "source")
 
 
 @_value_class
-class Provenance(Value):
+class Provenance(_ProvenanceSlots, Value):
     """Where a unit was written: file, 1-based line of its first line, and video source."""
 
     FIELDS = ("file", "line", "source")
-    __slots__ = FIELDS
+    __slots__ = ()
 
     def __init__(self, file: str | None = None, line: int | None = None,
                  source: str | None = None) -> None:
-        _set(self, "file", file)  # one by one, not by _store: once per unit
-        _set(self, "line", line)
-        _set(self, "source", source)
+        cls = self.__class__
+        _set(self, "__class__", _ProvenanceSlots)
+        self.file = file
+        self.line = line
+        self.source = source
+        self.__class__ = cls
 
     def __str__(self) -> str:
         return f"{self.file or '<unknown>'}:{self.line or 0}"
 
 
+class _FunctionalUnitSlots:
+    __slots__ = ("inputs", "motion", "outputs", "provenance", "_key")
+
+
 @_value_class
-class FunctionalUnit(Value):
+class FunctionalUnit(_FunctionalUnitSlots, Value):
     """Input objects -> one motion -> output objects."""
 
     FIELDS = ("inputs", "motion", "outputs", "provenance")
-    __slots__ = (*FIELDS, "_key")
+    __slots__ = ()
     _CACHES = ("_key",)
 
     def __init__(self, inputs: tuple[ObjectNode, ...] = (), motion: Motion | None = None,
                  outputs: tuple[ObjectNode, ...] = (),
                  provenance: tuple[Provenance, ...] = ()) -> None:
-        _set(self, "inputs", tuple(inputs))  # one by one, not by _store: the parser's hot path
-        _set(self, "motion", motion)
-        _set(self, "outputs", tuple(outputs))
-        _set(self, "provenance", tuple(provenance))
-        _set(self, "_key", None)
+        cls = self.__class__
+        _set(self, "__class__", _FunctionalUnitSlots)
+        self.inputs = tuple(inputs)
+        self.motion = motion
+        self.outputs = tuple(outputs)
+        self.provenance = tuple(provenance)
+        self._key = None
+        self.__class__ = cls
 
     @_cached_key
     def key(self) -> UnitKey:
-        return (  # an object's cached key read straight from its slot when it is there
+        # An object's cached key is read straight from its slot when it is there.
+        outputs = self.outputs
+        return (
             self.motion.label if self.motion else "",
             tuple(sorted([o._key or o.key for o in self.inputs])),
-            tuple(sorted([o._key or o.key for o in self.outputs])),
+            (outputs[0]._key or outputs[0].key,) if len(outputs) == 1
+            else tuple(sorted([o._key or o.key for o in outputs])),
         )
 
 

@@ -35,6 +35,29 @@ def test_defaults_come_from_init_and_a_class_whose_init_is_not_its_fields_is_ref
         _value_class(Swapped)
 
 
+@pytest.mark.parametrize("value", [
+    State("in", 1, ("bowl",)), ObjectNode("egg", 1, True, states=(State("raw"),)),
+    Motion("crack", 2), FunctionalUnit((ObjectNode("egg"),), Motion("crack")),
+])
+def test_values_built_through_their_slots_class_are_their_own_class_and_frozen(value):
+    """The parser's classes fill in a new value as their slots class, then freeze it."""
+    assert type(value).__mro__[1].__name__ == f"_{type(value).__name__}Slots"
+    assert type(value).__slots__ == ()
+    with pytest.raises(AttributeError, match="immutable"):
+        value.id = 7
+    with pytest.raises(AttributeError, match="immutable"):
+        delattr(value, value.FIELDS[0])
+    assert value.model_copy() == value and type(value.model_copy()) is type(value)
+
+
+def test_a_value_refused_while_built_raises_and_the_class_is_unchanged():
+    with pytest.raises(ValueError, match="label"):
+        ObjectNode("")
+    with pytest.raises(ValueError, match="either"):
+        State("in", related=("a",), ingredients=("b",))
+    assert type(ObjectNode("egg")) is ObjectNode
+
+
 def test_identity_keys_are_worked_out_once_and_a_copy_works_its_own_out():
     knife = ObjectNode("knife", 1, states=(State("clean"),))
     bread = ObjectNode("bread", 2, states=(State("in", related=("plate",)),))
