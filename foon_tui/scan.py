@@ -154,8 +154,9 @@ def _objects(p: _Parser, text: str) -> tuple[ObjectNode, ...]:
 def _read_block(p: _Parser, piece: str) -> ObjectNode:
     """One object block, read by the full parser's methods; unusual blocks are refused.
 
-    The commonest lines (``O<TAB>label``, ``O12<TAB>label<TAB>0``, ``S<TAB>state``) are
-    built here directly: the parser's methods would give the same node, no diagnostic.
+    The commonest lines (``O<TAB>label``, ``O12<TAB>label<TAB>0``, ``S<TAB>state`` with
+    or without a list) are built here directly: the parser's methods would give the same
+    node, no diagnostic.
     """
     text = "O" + piece
     if not _BLOCK.fullmatch(text):  # an O line, then S lines, with ids the parser takes
@@ -168,10 +169,8 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
             state = cache.get(raw)
             if state is None:
                 fields, ident = _split(raw)
-                label = fields[1].strip() if len(fields) == 2 else ""
-                if label:
-                    state = State(label, ident, None, None, raw)
-                else:
+                state = _plain_state(fields, ident, raw)
+                if state is None:
                     state = p._make_state(0, raw, fields, ident)
                     if p.diags:
                         raise _Unusual
@@ -191,3 +190,27 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
             raise _Unusual
     _OBJECTS[piece] = node
     return node
+
+
+def _plain_state(fields: list[str], ident: int | None, raw: str) -> State | None:
+    """``S<TAB>label``, ``S<TAB>label<TAB>[a,b]`` or ``S<TAB>label<TAB>{a,b}`` as the
+    parser reads it when it has nothing to say; None for anything else."""
+    label = fields[1].strip() if len(fields) > 1 else ""
+    if not label:
+        return None
+    if len(fields) == 2:
+        return State(label, ident, None, None, raw)
+    text = fields[2].strip() if len(fields) == 3 else ""
+    if len(text) < 3:
+        return None
+    opener, closer = text[0], text[-1]
+    if not ((opener == "[" and closer == "]") or (opener == "{" and closer == "}")):
+        return None
+    items = tuple([i.strip() for i in text[1:-1].split(",")])
+    if "" in items:
+        return None  # an empty list or item: the parser says which
+    if opener == "{":
+        return State(label, ident, None, items, raw)
+    if len(set(items)) != len(items):
+        return None  # a related object twice
+    return State(label, ident, items, None, raw)

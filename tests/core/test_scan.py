@@ -160,6 +160,24 @@ def test_mutated_subgraphs_read_the_same_both_ways(sub, inserts, cut):
     _check(text[: cut % (len(text) + 1)] + "\n//\n")
 
 
+def test_state_lines_with_lists_read_the_same_both_ways():
+    """The fast reader builds the commonest state lines itself; anything the parser has
+    something to say about goes to it."""
+    taken = ["S\tin\t[bowl]", "S\tcontains\t{salt,salt}", "S\tin\t[ bowl ]",
+             "S\tcontains\t{ salt , pepper }", "S\t in \t[bowl] ", "S\tchopped",
+             "S\tin\t[cooking pan,lid]", "S1\tin\t[bowl]"]
+    declined = ["S\tin\t[bowl", "S\tin\t[]", "S\tin\t[ ]", "S\tin\t[a,,b]",
+                "S\tin\t[a,]", "S\tin\t[a,a]", "S\tin\t{bowl]", "S\tin\tbowl",
+                "S\tin\t[a]\t[b]", "S\t\t[a]", "S\tin\t[,]"]
+    for line, fast in [(line, True) for line in taken] + [(line, False) for line in declined]:
+        parse._STATES.clear()
+        parse._OBJECTS.clear()
+        obj = "O1\tegg\t1" if line.startswith("S1") else "O\tegg"
+        motion = "M1\tcrack\t0:01\t0:02" if line.startswith("S1") else "M\tcrack"
+        got = _check(f"//\n{obj}\n{line}\n{motion}\n//\n")
+        assert (got is not None) == fast, line
+
+
 def test_both_readers_share_one_node_per_object_block():
     """The full parser and the fast reader key object blocks alike (parse._OBJECTS)."""
     block = "O\tsalt shared\nS\tin\t[cup]\n"
