@@ -40,7 +40,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from ..model import KitchenItem, ObjectNode
+from ..model import KitchenItem, ObjectNode, State
 
 # Relations whose object is a cover, not a place: the un-indexed view keeps only the label.
 COVER_LABELS = frozenset({"covered", "wrapped"})
@@ -69,12 +69,34 @@ _new = tuple.__new__  # the named tuples below without their Python-level __new_
 _NO_STATES: frozenset[str] = frozenset()
 
 
-def view_of(obj: ObjectNode) -> View:
-    """Map an object node of either dialect to its search view (see the module docstring)."""
+def view_of(obj: ObjectNode, memo: dict | None = None) -> View:
+    """Map an object node of either dialect to its search view (see the module docstring).
+
+    ``memo`` keeps what each set of states gives, for many objects in a row: states are
+    shared values (one per line read), so most objects share theirs with others.
+    """
+    states = obj.states
+    if memo is None:
+        part = _of_states(states)
+    else:
+        # Keyed by the states' ids: the entry holds the states, so no id is reused.
+        key = tuple(map(id, states))
+        hit = memo.get(key)
+        if hit is None:
+            hit = memo[key] = (states, _of_states(states))
+        part = hit[1]
+    plain, as_set, written, ingredients, container = part
+    return _new(View, (_new(Identity, (obj.label, as_set, ingredients, container)), plain,
+                       written))
+
+
+def _of_states(states: tuple[State, ...]) -> tuple:
+    """What states give a view: plain states in order and as a set, ingredients as written
+    and sorted, and the container."""
     plain: list[str] = []
     ingredients: list[str] = []
     places = []  # one-object relations that may give the container, in order written
-    for s in obj.states:
+    for s in states:
         items = s.ingredients
         braces = items is not None
         if not braces:
@@ -99,11 +121,10 @@ def view_of(obj: ObjectNode) -> View:
         for k, (label, x) in enumerate(places):
             if k != chosen:
                 plain.append(f"{label} [{x}]")
-    states = tuple(dict.fromkeys(plain)) if len(plain) > 1 else tuple(plain)
+    kept = tuple(dict.fromkeys(plain)) if len(plain) > 1 else tuple(plain)
     written = tuple(ingredients)
-    ident = _new(Identity, (obj.label, frozenset(states) if states else _NO_STATES,
-                            written if len(written) < 2 else tuple(sorted(written)), container))
-    return _new(View, (ident, states, written))
+    return (kept, frozenset(kept) if kept else _NO_STATES, written,
+            written if len(written) < 2 else tuple(sorted(written)), container)
 
 
 def identity_of(obj: ObjectNode) -> Identity:

@@ -174,7 +174,7 @@ class PreparedFoon:
 
     def _adopt(self, other: PreparedFoon) -> None:
         for name in ("ids", "views", "producers", "_by_label", "units", "unit_in", "unit_out",
-                     "unit_makes", "motion", "weight", "bundles", "_node_memo"):
+                     "unit_makes", "motion", "weight", "bundles", "_node_memo", "_states_memo"):
             setattr(self, name, getattr(other, name))
         self.version += 1
 
@@ -229,6 +229,7 @@ class PreparedFoon:
         # another input X in [that label]: left out when the label is a utensil.
         self.bundles: list[tuple[tuple[int, str], ...]] = []
         self._node_memo: dict[int, tuple[ObjectNode, int]] = {}
+        self._states_memo: dict = {}  # see view_of
         self._sources: Callable[[int], Provenance | None] | None = None  # see from_data
         self._caches: dict = {}
         self._by_kitchen: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -238,14 +239,20 @@ class PreparedFoon:
         hit = self._node_memo.get(id(o))
         if hit is not None and hit[0] is o:
             return hit[1]
-        view = view_of(o)
+        view = view_of(o, self._states_memo)
         n = self.ids.get(view.identity)
         if n is None:
             n = len(self.views)
             self.ids[view.identity] = n
             self.views.append(view)
             self.producers.append([])
-            self.by_label.setdefault(o.label, []).append(n)
+            by_label = self._by_label
+            if by_label is not None:  # else made from the views on first use, this one too
+                hit = by_label.get(o.label)
+                if hit is None:
+                    by_label[o.label] = [n]
+                else:
+                    hit.append(n)
         self._node_memo[id(o)] = (o, n)  # the node is kept alive, so its id stays unique
         return n
 

@@ -5,6 +5,8 @@ Every expected figure below is worked out by hand in the comment next to it.
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from foon_tui.index import UniversalIndex
@@ -395,6 +397,22 @@ def test_the_index_version_counter_tells_the_search_what_changed():
     assert index.version == before + 1
     assert prepared.sync() is True and len(prepared) == 4
     assert prepared.sync() is False  # nothing changed: the counter says so, no scan
+
+
+def test_a_prepared_form_read_back_counts_a_new_object_once_by_its_label():
+    """Read back (the parse cache's form), it makes its label table on first use; a unit
+    added before that must not put its new object in twice."""
+    units = units_of(SOUP)
+    index = UniversalIndex(units[:3])
+    data = json.loads(json.dumps(PreparedFoon(index).to_data()))  # as the cache keeps it
+    read = PreparedFoon.from_data(data, list(index), lambda u: None)
+    read.keep_for(index)
+    prepared = PreparedFoon(index)
+    assert prepared._by_label is None  # not made yet
+    index.add(units[3])
+    assert prepared.sync() is True
+    assert prepared.by_label == PreparedFoon(UniversalIndex(units)).by_label
+    assert all(len(set(ns)) == len(ns) for ns in prepared.by_label.values())
 
 
 def test_a_result_keeps_its_steps_after_the_foon_is_rebuilt():

@@ -48,6 +48,20 @@ def ident(label, states=(), ingredients=(), container=None) -> Identity:
 ])
 def test_identity_mapping(lines, expected):
     assert view_of(node(lines)).identity == expected
+    memo: dict = {}  # what the prepared form passes: a second object with these states hits it
+    again = node(lines.replace("\t", "\tother ", 1))
+    assert view_of(node(lines), memo).identity == expected
+    assert view_of(again, memo) == view_of(again) and len(memo) == 1
+
+
+def test_the_states_memo_gives_every_shared_object_its_own_view(universal_dir, foon111):
+    from foon_tui.files import load
+
+    index, _, _ = load([universal_dir / "FOON.txt", foon111])
+    memo: dict = {}
+    nodes = {id(o): o for u in index for o in (*u.inputs, *u.outputs)}.values()
+    assert [view_of(o, memo) for o in nodes] == [view_of(o) for o in nodes]
+    assert len(memo) < len(nodes) * 0.7  # 5,288 sets of states for 8,974 objects
 
 
 def test_states_and_ingredients_keep_their_written_order_for_display():
