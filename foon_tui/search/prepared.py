@@ -91,6 +91,22 @@ def _bundles_from(bundles: list) -> list[tuple]:
     return [tuple(map(tuple, b)) if b else () for b in bundles]
 
 
+def _bundles(ins: tuple[int, ...], views: list[View]) -> tuple[tuple[int, str], ...]:
+    """(position, label) of each input that holds one ingredient X beside another input X
+    in [that label]."""
+    bundles = []
+    for k, o in enumerate(ins):
+        ident = views[o].identity
+        if len(ident.ingredients) == 1:
+            x = ident.ingredients[0]
+            for m, other in enumerate(ins):
+                oi = views[other].identity
+                if m != k and oi.label == x and oi.container == ident.label:
+                    bundles.append((k, ident.label))
+                    break
+    return tuple(bundles)
+
+
 class PreparedFoon:
     """Search structures of a universal FOON; see the module docstring."""
 
@@ -174,7 +190,8 @@ class PreparedFoon:
 
     def _adopt(self, other: PreparedFoon) -> None:
         for name in ("ids", "views", "producers", "_by_label", "units", "unit_in", "unit_out",
-                     "unit_makes", "motion", "weight", "bundles", "_node_memo", "_states_memo"):
+                     "unit_makes", "motion", "weight", "bundles", "_node_memo", "_states_memo",
+                     "_object_facts"):
             setattr(self, name, getattr(other, name))
         self.version += 1
 
@@ -230,6 +247,7 @@ class PreparedFoon:
         self.bundles: list[tuple[tuple[int, str], ...]] = []
         self._node_memo: dict[int, tuple[ObjectNode, int]] = {}
         self._states_memo: dict = {}  # see view_of
+        self._object_facts: tuple[list[int], list[bool], list[bool]] = ([], [], [])
         self._sources: Callable[[int], Provenance | None] | None = None  # see from_data
         self._caches: dict = {}
         self._by_kitchen: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -245,6 +263,7 @@ class PreparedFoon:
             n = len(self.views)
             self.ids[view.identity] = n
             self.views.append(view)
+            self._note(view.identity)
             self.producers.append([])
             by_label = self._by_label
             if by_label is not None:  # else made from the views on first use, this one too
@@ -255,6 +274,22 @@ class PreparedFoon:
                     hit.append(n)
         self._node_memo[id(o)] = (o, n)  # the node is kept alive, so its id stays unique
         return n
+
+    def _note(self, ident: Identity) -> None:
+        """Keep what the units' rows need of a new object: its weight (its ingredients
+        counted one by one, or 1), whether it has one ingredient (a bundle may hold it),
+        and whether a unit that makes it counts as its producer."""
+        weight_of, single_of, made_of = self._object_facts
+        n_ing = len(ident.ingredients)
+        weight_of.append(n_ing or 1)
+        single_of.append(n_ing == 1)
+        made_of.append(bool(ident.states or ident.ingredients or ident.container))
+
+    def _facts(self) -> tuple[list[int], list[bool], list[bool]]:
+        """:meth:`_note`'s lists, for every object (those read back are noted now)."""
+        for view in self.views[len(self._object_facts[0]):]:
+            self._note(view.identity)
+        return self._object_facts
 
     def _append(self, units: Iterable[FunctionalUnit]) -> int:
         # Many small objects and no cycles: the cyclic GC would only rescan them.
@@ -269,37 +304,26 @@ class PreparedFoon:
         motion, weights, all_bundles = self.motion, self.weight, self.bundles
         keep = self.units.append
         start = len(self.units)
+        weight_of, single_of, made_of = self._facts()
         for j, u in enumerate(units, start):
             keep(u)
             ins = tuple([hit[1] if (hit := memo_get(id(o))) is not None and hit[0] is o
                          else obj(o) for o in u.inputs])
             outs = tuple([hit[1] if (hit := memo_get(id(o))) is not None and hit[0] is o
                           else obj(o) for o in u.outputs])
-            weight = 0
-            bundles = []
-            for k, o in enumerate(ins):
-                ident = views[o].identity
-                n_ing = len(ident.ingredients)
-                weight += n_ing or 1
-                if n_ing == 1:
-                    x = ident.ingredients[0]
-                    for m, other in enumerate(ins):
-                        oi = views[other].identity
-                        if m != k and oi.label == x and oi.container == ident.label:
-                            bundles.append((k, ident.label))
-                            break
-            makes = []
-            for o in outs:
-                ident = views[o].identity
-                if (ident.states or ident.ingredients or ident.container) and o not in makes:
-                    makes.append(o)
-                    producers[o].append(j)
+            weights.append(sum(map(weight_of.__getitem__, ins)))
+            all_bundles.append(_bundles(ins, views) if any(map(single_of.__getitem__, ins))
+                               else ())
+            if len(outs) == 1:
+                makes = outs if made_of[outs[0]] else ()
+            else:
+                makes = tuple(dict.fromkeys([o for o in outs if made_of[o]]))
+            for o in makes:
+                producers[o].append(j)
             unit_in.append(ins)
             unit_out.append(outs)
-            unit_makes.append(tuple(makes))
+            unit_makes.append(makes)
             motion.append(u.motion.label if u.motion is not None else "")
-            weights.append(weight)
-            all_bundles.append(tuple(bundles) if bundles else ())
         added = len(unit_in) - start
         if added:
             self.version += 1
