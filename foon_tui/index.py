@@ -106,7 +106,9 @@ class UniversalIndex:
         # The copies of each unit: an ordered set (a dict), or the unit's own provenance
         # tuple while it has one copy (nearly every unit: no dict each, see _copies_of).
         self._prov: dict[UnitKey, dict[Provenance, None] | tuple[Provenance, ...]] = {}
-        self._by_file: dict[str, dict[UnitKey, None]] = {}
+        # File -> keys of its units; None after a bulk load until something needs it (a
+        # merge or a search never does): see _files.
+        self._by_file: dict[str, dict[UnitKey, None]] | None = {}
         # Built on the first lookup, then kept up to date by add/remove: loading a
         # FOON to merge it never pays for them.
         self._lookups: _Lookups | None = None
@@ -138,16 +140,12 @@ class UniversalIndex:
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
         units_by_key: dict[UnitKey, FunctionalUnit] = {}
         prov: dict[UnitKey, dict[Provenance, None]] = {}
-        by_file: dict[str, dict[UnitKey, None]] = {}
         with paused_gc():
             for unit, copies in zip(*pending):
                 key = unit.key
                 units_by_key[key] = unit
                 prov[key] = dict.fromkeys(copies)
-                for p in copies:
-                    if p.file is not None:
-                        by_file.setdefault(p.file, {})[key] = None
-        self._units, self._prov, self._by_file = units_by_key, prov, by_file
+        self._units, self._prov, self._by_file = units_by_key, prov, None  # see _files
         self._pending = None
         return getattr(self, name)
 
@@ -162,41 +160,37 @@ class UniversalIndex:
                 for u in units:
                     self.add(u)
             return
-        stored, provs, by_file = self._units, self._prov, self._by_file
+        stored, provs = self._units, self._prov
+        setdefault = provs.setdefault
         n = 0
         with paused_gc():
             for u in units:
                 n += 1
                 key = u.key
-                prov = provs.get(key)
-                if prov is None:
+                copies = u.provenance
+                before = len(provs)
+                prov = setdefault(key, copies if len(copies) <= 1 else dict.fromkeys(copies))
+                if len(provs) != before:  # a new unit: one hash of its key for both tables
                     stored[key] = u
-                    copies = u.provenance
-                    provs[key] = copies if len(copies) <= 1 else dict.fromkeys(copies)
                 else:
-                    copies = [p for p in u.provenance if p not in prov]
-                    if not copies:
-                        continue
-                    self._copies_of(key).update(dict.fromkeys(copies))
-                for p in copies:
-                    if p.file is not None:
-                        files = by_file.get(p.file)
-                        if files is None:
-                            files = by_file[p.file] = {}
-                        files[key] = None
+                    copies = [p for p in copies if p not in prov]
+                    if copies:
+                        self._copies_of(key).update(dict.fromkeys(copies))
+        if n:
+            self._by_file = None
         self.version += n
 
     # --- mutation ----------------------------------------------------------
     def add(self, unit: FunctionalUnit) -> AddResult:
         """Add one unit; O(1) expected in the number of units already stored (and copies)."""
         key = unit.key
+        by_file = self._by_file  # kept up to date only once it is made
         if key in self._prov:
             prov = self._copies_of(key)
-            by_file = self._by_file
             for p in unit.provenance:
                 if p not in prov:  # a dict used as an ordered set: O(1) for duplicates
                     prov[p] = None
-                    if p.file is not None:
+                    if p.file is not None and by_file is not None:
                         by_file.setdefault(p.file, {})[key] = None
             self.version += 1
             return AddResult(False, self._units[key], prov)
@@ -204,8 +198,8 @@ class UniversalIndex:
         self._units[key] = unit
         self._prov[key] = dict.fromkeys(unit.provenance)
         for p in unit.provenance:
-            if p.file is not None:
-                self._by_file.setdefault(p.file, {})[key] = None
+            if p.file is not None and by_file is not None:
+                by_file.setdefault(p.file, {})[key] = None
         if self._lookups is not None:
             self._lookups.count(key, unit, +1)
         return AddResult(True, unit, unit.provenance)
@@ -227,13 +221,13 @@ class UniversalIndex:
             del prov[p]
         for file in {p.file for p in gone if p.file is not None}:
             if not any(q.file == file for q in prov):
-                self._by_file.get(file, {}).pop(key, None)
+                self._files().get(file, {}).pop(key, None)
         self._drop_if_gone(key, prov)
         return True
 
     def remove_file(self, file: str) -> int:
         """Drop every copy that came from ``file`` (before re-adding its new contents)."""
-        keys = list(self._by_file.pop(file, {}))
+        keys = list(self._files().pop(file, {}))
         for key in keys:
             if key not in self._prov:
                 continue
@@ -243,6 +237,21 @@ class UniversalIndex:
             self.version += 1
             self._drop_if_gone(key, prov)
         return len(keys)
+
+    def _files(self) -> dict[str, dict[UnitKey, None]]:
+        """File -> keys of its units, made from the copies on first need."""
+        by_file = self._by_file
+        if by_file is None:
+            by_file = {}
+            for key, prov in self._prov.items():
+                for p in prov:
+                    if p.file is not None:
+                        files = by_file.get(p.file)
+                        if files is None:
+                            files = by_file[p.file] = {}
+                        files[key] = None
+            self._by_file = by_file
+        return by_file
 
     def _copies_of(self, key: UnitKey) -> dict[Provenance, None]:
         """The ordered set of a stored unit's copies, made from its own tuple if need be."""
@@ -375,6 +384,10 @@ class UniversalIndex:
 
 
 def _order_key(u: FunctionalUnit) -> tuple:
-    if not u.provenance:
+    copies = u.provenance
+    if len(copies) == 1:  # nearly every unit
+        p = copies[0]
+        return (p.file or "", p.line or 0)
+    if not copies:
         return ("", 0)
-    return min((p.file or "", p.line or 0) for p in u.provenance)
+    return min((p.file or "", p.line or 0) for p in copies)

@@ -142,7 +142,7 @@ def test_distinct_counts_agree_with_the_lookups(universal_file):
 
 def _state_of(ix: UniversalIndex) -> tuple:
     return ([(u.key, ix.provenance(u)) for u in ix.units()],
-            {f: list(keys) for f, keys in ix._by_file.items()})
+            {f: set(keys) for f, keys in ix._files().items()})  # in no particular order
 
 
 def test_bulk_loaded_units_change_as_units_added_one_by_one():
@@ -156,6 +156,7 @@ def test_bulk_loaded_units_change_as_units_added_one_by_one():
     again = [unit("chop", [onion], [chopped], "b.txt", 9), unit("crack", [egg], [egg], "a.txt", 5)]
     bulk, one_by_one = UniversalIndex(), UniversalIndex()
     bulk.extend([*units, twice, *again])
+    assert bulk._by_file is None  # a bulk load makes the file table on first need
     for u in [*units, twice, *again]:
         one_by_one.add(u)
     assert _state_of(bulk) == _state_of(one_by_one)
