@@ -48,6 +48,8 @@ from .times import (
 _ANGLE = re.compile(r"<([^<>]*)>")
 PROVENANCE_KEY = "provenance"
 _THREE_PART = re.compile(r"\d:\d+:\d")
+_MOTION_LINES = re.compile(r"^M[^\n]*", re.M)
+_TIME_SPLIT = re.compile(r"[<>,\-\s]+")
 
 # Nodes are immutable values, so identical lines share one node across every file
 # parsed in this process (most objects recur: 11,625 object blocks in the shared
@@ -353,10 +355,11 @@ class _Parser:
 
     def _time_texts(self) -> list[str]:
         out: list[str] = []
-        for ln in self.lines:
-            if ln.startswith("M"):
-                for f in ln.split("\t")[2:]:
-                    out.extend(re.split(r"[<>,\-\s]+", f))
+        # The M lines of the text itself: the fast reader never splits the whole file into
+        # lines (a line's '\r' only adds an empty text, which no reading counts).
+        for ln in _MOTION_LINES.findall(self.text):
+            for f in ln.split("\t")[2:]:
+                out.extend(_TIME_SPLIT.split(f))
         return out
 
     # --- unit assembly -------------------------------------------------

@@ -19,8 +19,8 @@ from __future__ import annotations
 import re
 
 from .limits import MAX_ID_DIGITS
-from .model import FunctionalUnit, ObjectNode, Provenance, State
-from .parse import _MOTIONS, _OBJECTS, ParseResult, _good_id, _Parser, _split
+from .model import FunctionalUnit, Motion, ObjectNode, Provenance, State, TimeSpan
+from .parse import _MOTIONS, _OBJECTS, _POINTS, ParseResult, _good_id, _Parser, _split
 from .times import Reading
 
 # An object block as the fast path takes it: "O" or "O<digits>" then a tab field (or the
@@ -115,6 +115,8 @@ def _between(p: _Parser, body: str, ln: int) -> int:
         if motion is None:
             if not _node_head(motion_raw, "M"):
                 raise _Unusual
+            motion = _plain_motion(motion_raw)
+        if motion is None:
             p.motion = None
             p._motion_line(start + body.count("\n", 0, at), motion_raw)
             if p.diags:
@@ -190,6 +192,24 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
             raise _Unusual
     _OBJECTS[piece] = node
     return node
+
+
+def _plain_motion(raw: str) -> Motion | None:
+    """``M<id><TAB>label<TAB>start<TAB>end`` with start and end both times read before
+    (parse._POINTS), as the parser reads it; None for anything else. Most motion lines
+    of annotated files are unique, by their times, so the line cache seldom has them."""
+    fields = raw.split("\t")
+    if len(fields) != 4:
+        return None
+    head, label, a, b = fields
+    label = label.strip()
+    if not label or label[-1] == "*" or a.count(":") == 2 or b.count(":") == 2:
+        return None  # composite, or a:b:c (read per file)
+    start, end = _POINTS.get(a), _POINTS.get(b)
+    if start is None or end is None:
+        return None
+    return Motion(label, int(head[1:]) if len(head) > 1 else None, False,
+                  (TimeSpan(start, end),), "columns", raw)
 
 
 def _plain_state(fields: list[str], ident: int | None, raw: str) -> State | None:
