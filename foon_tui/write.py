@@ -114,25 +114,25 @@ def _line(node, canonical: str, dialect: Dialect, clean: bool = False) -> str:
 
 
 def render_object(o: ObjectNode, dialect: Dialect, clean: bool = False) -> list[str]:
-    # Parsed objects are shared between units (and immutable), so each is rendered once.
+    # Parsed objects are shared between units (and immutable), so each is rendered once
+    # per dialect: the node's memo keeps its lines under the dialect's name.
     memo = o.memo()
-    slot = "_lines_" + dialect
-    cached = memo.get(slot)
+    cached = memo.get(dialect)
     if cached is None:
         cached = [_line(o, render_object_line(o, dialect), dialect, clean)]
-        cached.extend(_line(s, render_state(s, dialect), dialect, clean) for s in o.states)
-        memo[slot] = cached
+        cached += [_line(s, render_state(s, dialect), dialect, clean) for s in o.states]
+        memo[dialect] = cached
     return cached
 
 
 def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False) -> list[str]:
     lines: list[str] = []
     for o in u.inputs:
-        lines.extend(render_object(o, dialect, clean))
+        lines += render_object(o, dialect, clean)
     if u.motion is not None:
         lines.append(_line(u.motion, render_motion(u.motion, dialect), dialect, clean))
     for o in u.outputs:
-        lines.extend(render_object(o, dialect, clean))
+        lines += render_object(o, dialect, clean)
     return lines
 
 
@@ -157,16 +157,20 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     d = dialect or sub.dialect
     layout = sub.layout if sub.layout is not None else canonical_layout(sub)
     out: list[str] = []
+    units, with_provenance = sub.units, sub.provenance_comments
     h_i = u_i = 0
     for tok in layout:
-        if tok == "#":
+        if tok == "U":
+            if u_i < len(units):
+                u = units[u_i]
+                if with_provenance:
+                    out += provenance_lines(u)
+                out += render_unit(u, d, clean)
+                u_i += 1
+        elif tok == "#":
             if h_i < len(sub.headers):
                 out.append(sub.headers[h_i].text)
                 h_i += 1
-        elif tok == "U":
-            if u_i < len(sub.units):
-                out.extend(_unit_block(sub, sub.units[u_i], d, clean))
-                u_i += 1
         else:
             out.append(tok)
     if h_i < len(sub.headers):  # headers added in memory go after the existing ones
