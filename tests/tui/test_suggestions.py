@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from foon_tui.tui.widgets.editor.unit_editor import _height
 from tests.helpers.app import build, demo_copy, edit_config, settle
 
 pytestmark = pytest.mark.asyncio
@@ -79,3 +80,39 @@ async def test_the_box_only_grows_while_one_field_is_typed_in(tmp_path):
         await pilot.press("escape", "o")  # closed, then opened again by typing
         await pilot.pause()
         assert box.open and box.region.height == len(box._items) + 2 < first.height
+
+
+async def test_the_diagnostics_only_grow_while_one_field_is_typed_in(tmp_path):
+    # The diagnostics box shrinking lays out the whole form: while one field is typed in,
+    # it keeps its rows (blank ones at the end); typing in another field sizes it afresh.
+    app = build(demo_copy(tmp_path))
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        editor = app.main_screen.editor
+        await pilot.press("ctrl+n")  # a new unit: the cursor in its first input's label
+        await pilot.pause()
+        box = editor.query_one("#diagnostics")
+        empty = box.region.height
+        assert "Empty unit" in box.content.plain and empty == _height(box, box.content)
+        await pilot.press("x")  # one letter: what the unit still lacks
+        await pilot.pause()
+        grown = box.region.height
+        assert grown > empty and "Empty unit" not in box.content.plain
+        layouts = []
+        original = box.refresh
+
+        def counted(*regions, layout=False, **kwargs):
+            layouts.append(layout)
+            return original(*regions, layout=layout, **kwargs)
+
+        box.refresh = counted
+        await pilot.press("backspace")  # empty again: one line of text, the rows kept
+        await pilot.pause()
+        assert box.content.plain.startswith("Empty unit")
+        assert box.region.height == grown and layouts and not any(layouts)
+        box.refresh = original
+        editor._field(("motion", "label")).focus()
+        await pilot.press("c")  # another field: sized for what it shows now
+        await pilot.pause()
+        assert not box.content.plain.endswith("\n")  # no rows held for it
+        assert box.region.height == _height(box, box.content)

@@ -435,6 +435,7 @@ a unit gets one message naming the column, and the cursor goes there.
         self.on_quick_unit = None
         self._taken_proposal: tuple | None = None  # (signature, index, outputs as taken)
         self._parts: dict[str, Static] = {}  # the title, diagnostics and raw view, by id
+        self._held: tuple[Path | None, int] = (None, 0)  # see _hold
 
     # --- layout ----------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -1033,10 +1034,9 @@ a unit gets one message naming the column, and the cursor goes there.
             m.show(worst.get(m.role))
         box = self._part("diagnostics")
         if not lines:
-            update_if_changed(box, Text("Empty unit: type its inputs, motion and outputs.",
-                                        style="dim"))
+            t = Text("Empty unit: type its inputs, motion and outputs.", style="dim")
         elif not diags:
-            update_if_changed(box, Text("✓ no problems", style="green"))
+            t = Text("✓ no problems", style="green")
         else:
             t = Text()
             for i, d in enumerate(diags):
@@ -1047,7 +1047,7 @@ a unit gets one message naming the column, and the cursor goes there.
                 t.append(f"{d.line}:{d.col} ", style="dim")
                 t.append(d.code, style=style)
                 t.append(f" {d.message}")
-            update_if_changed(box, t)
+        update_if_changed(box, self._hold(box, t))
         raw = self._part("raw")
         update_if_changed(raw, Text("\n".join(_expand(line) for line in lines), style="dim",
                                     no_wrap=True, overflow="ellipsis") if lines else "")
@@ -1055,6 +1055,21 @@ a unit gets one message naming the column, and the cursor goes there.
             self._update_title()
             self._show_proposal()
             self._show_predicted()
+
+    def _hold(self, box: Static, text: Text) -> Text:
+        """While one field is typed in, the diagnostics only grow (blank rows keep their
+        height): a box that shrinks lays out the whole form, and the keys that do it are
+        the slowest (the first letter typed into a field, the last Backspace)."""
+        field = self._focused_path()
+        rows = _height(box, text)
+        if rows is None:
+            return text
+        held_field, held_rows = self._held
+        if field is not None and field == held_field and rows < held_rows:
+            text.append("\n" * (held_rows - rows))
+        else:
+            self._held = (field, rows)
+        return text
 
     # --- where the cursor is ----------------------------------------------------
     def _focused_path(self) -> Path | None:
