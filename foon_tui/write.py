@@ -100,8 +100,11 @@ def _line(node, canonical: str, dialect: Dialect, clean: bool = False) -> str:
     """The line to write for ``node``; ``clean``: no name of the file holds a tab or a
     line break (:func:`~foon_tui.names.check_writable`), so a new line needs no check."""
     raw = node.raw
+    if raw == canonical:
+        return raw
     one_line = raw is not None and "\n" not in raw
-    if one_line and _same(node, raw, canonical, dialect):
+    # A line of the other dialect is never the same (merging FOON-111 to FOON.txt's form).
+    if one_line and _raw_dialect(raw) == dialect and _same(node, raw, canonical, dialect):
         return raw
     if clean:
         return canonical
