@@ -33,8 +33,7 @@ from foon_tui.write import write_text
 
 
 def clear_caches() -> None:
-    for cache in (parse._STATES, parse._OBJECTS, parse._MOTIONS, parse._POINTS):
-        cache.clear()
+    parse.clear_caches()
 
 
 def timed(fn, runs: int) -> tuple[float, float]:

@@ -42,8 +42,7 @@ from foon_tui.write import write_text
 
 
 def clear_caches() -> None:
-    for c in (parse._STATES, parse._OBJECTS, parse._MOTIONS, parse._POINTS):
-        c.clear()
+    parse.clear_caches()
 
 
 def in_process(fn, runs: int) -> float:

@@ -61,6 +61,7 @@ _STATES: dict[str, State] = {}
 _OBJECTS: dict[str, ObjectNode] = {}
 _MOTIONS: dict[object, Motion] = {}
 _POINTS: dict[object, TimePoint] = {}  # a time field's text (and reading, for a:b:c)
+_CACHES = (_STATES, _OBJECTS, _MOTIONS, _POINTS)
 _CACHE_LIMIT = 200_000
 
 # What an empty label reads as (after its FOON102), so the unit still has a node.
@@ -68,9 +69,15 @@ MISSING_LABEL = "?"
 
 
 def _trim_caches() -> None:
-    for cache in (_STATES, _OBJECTS, _MOTIONS, _POINTS):
+    for cache in _CACHES:
         if len(cache) > _CACHE_LIMIT:
             cache.clear()
+
+
+def clear_caches() -> None:
+    """Forget every node read so far (benchmarks: to time reading, not looking up)."""
+    for cache in _CACHES:
+        cache.clear()
 
 
 class ObjectLines(Record):
