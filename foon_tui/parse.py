@@ -716,6 +716,10 @@ class _Parser:
     def _point(self, ln: int, col: int, text: str) -> TimePoint:
         # The reading only tells how a:b:c reads: other files never work it out.
         three = text.count(":") == 2
+        if not three:
+            point = clean_point(text)
+            if point is not None:
+                return point
         key = (text, self.reading) if three else text
         point = _POINTS.get(key)
         if point is not None:  # only clean times are cached: a hit has no diagnostic
@@ -728,6 +732,18 @@ class _Parser:
             return TimePoint(text.strip(), parsed.seconds, parsed.assumed)
         point = _POINTS[key] = TimePoint(text.strip(), parsed.seconds, parsed.assumed)
         return point
+
+
+def clean_point(text: str) -> TimePoint | None:
+    """The time a field without a:b:c reads as, when it reads without a diagnostic
+    (kept in _POINTS); None otherwise."""
+    point = _POINTS.get(text)
+    if point is None:
+        parsed = parse_time(text, Reading.HUNDREDTHS)
+        if parsed.error:
+            return None
+        point = _POINTS[text] = TimePoint(text.strip(), parsed.seconds, parsed.assumed)
+    return point
 
 
 def _split(raw: str) -> tuple[list[str], int | None]:

@@ -20,7 +20,7 @@ import re
 
 from .limits import MAX_ID_DIGITS
 from .model import FunctionalUnit, Motion, ObjectNode, Provenance, State, TimeSpan
-from .parse import _MOTIONS, _OBJECTS, _POINTS, ParseResult, _good_id, _Parser, _split
+from .parse import _MOTIONS, _OBJECTS, ParseResult, _good_id, _Parser, _split, clean_point
 from .times import Reading
 
 # An object block as the fast path takes it: "O" or "O<digits>" then a tab field (or the
@@ -195,20 +195,23 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
 
 
 def _plain_motion(raw: str) -> Motion | None:
-    """``M<id><TAB>label<TAB>start<TAB>end`` with start and end both times read before
-    (parse._POINTS), as the parser reads it; None for anything else. Most motion lines
-    of annotated files are unique, by their times, so the line cache seldom has them."""
+    """``M<id><TAB>label<TAB>start<TAB>end`` with two clean times (not a:b:c, which read
+    per file), as the parser reads it; None for anything else. Most motion lines of
+    annotated files are unique, by their times, so the line cache seldom has them."""
     fields = raw.split("\t")
     if len(fields) != 4:
         return None
     head, label, a, b = fields
     label = label.strip()
-    if not label or label[-1] == "*" or a.count(":") == 2 or b.count(":") == 2:
-        return None  # composite, or a:b:c (read per file)
-    start, end = _POINTS.get(a), _POINTS.get(b)
+    composite = label[-1:] == "*"
+    if composite:
+        label = label[:-1].rstrip()
+    if not label or a.count(":") == 2 or b.count(":") == 2:
+        return None
+    start, end = clean_point(a), clean_point(b)
     if start is None or end is None:
         return None
-    return Motion(label, int(head[1:]) if len(head) > 1 else None, False,
+    return Motion(label, int(head[1:]) if len(head) > 1 else None, composite,
                   (TimeSpan(start, end),), "columns", raw)
 
 

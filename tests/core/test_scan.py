@@ -179,20 +179,21 @@ def test_state_lines_with_lists_read_the_same_both_ways():
 
 
 def test_motion_lines_with_times_read_the_same_both_ways():
-    """A motion line whose two times were read before is built directly (annotated files'
-    motion lines are nearly all unique); anything else goes through the parser."""
+    """A motion line of two clean times is built directly (annotated files' motion lines
+    are nearly all unique); anything else goes through the parser."""
     taken = ["M1\tcrack\t0:01\t0:04", "M\tcrack\t0:01\t0:04", "M2\t crack \t1:05\t1:09",
-             "M3\tcrack\t0:01.5\t0:02"]
-    other = ["M1\tcrack*\t0:01\t0:04", "M1\tcrack\t0:01:20\t0:01:30", "M1\tcrack\t<0:01,0:04>",
+             "M3\tcrack\t0:01.5\t0:02", "M1\tcrack*\t0:01\t0:04", "M1\tcrack *\t0:01\t0:04",
+             "M1\tcrack\tAssumed\tAssumed", "M1\tcrack\t 0:01 \t0:04"]
+    other = ["M1\tcrack\t0:01:20\t0:01:30", "M1\tcrack\t<0:01,0:04>", "M1\t*\t0:01\t0:04",
              "M1\tcrack\t0:01\t0:04\t", "M1\tcrack\t0:0x\t0:04", "M1\tcrack\t0:01",
-             "M1\tcrack\tAssumed", "M1\t\t0:01\t0:04"]
+             "M1\tcrack\tAssumed", "M1\t\t0:01\t0:04", "M1\tcrack\t\t0:04"]
     for line in taken + other:
         parse._MOTIONS.clear()
         parse._POINTS.clear()
         text = f"//\nO1\tegg\t1\n{line}\nO1\tegg\t1\nS1\tcracked\n//\n"
-        _check(text)  # no time read before: the parser reads them
+        _check(text)  # no time read before
         assert (scan._plain_motion(line) is not None) == (line in taken), line
-        _check(text)  # the times known: built directly, or by the parser as before
+        _check(text)  # the times known
 
 
 def test_both_readers_share_one_node_per_object_block():
