@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(REPO / "benchmarks"))
 
-from common import arguments
+from common import arguments, compile_package
 from synth import write
 
 from foon_tui import parse
@@ -95,6 +95,7 @@ def main() -> int:
         return 2
     tmp = Path(tempfile.mkdtemp(prefix="bench-speed-"))
     env = {**os.environ, "PYTHONPATH": str(REPO), "XDG_CACHE_HOME": str(tmp / "xdg")}
+    compile_package()
     py = sys.executable
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} cores, runs={args.runs}, "
           f"load average {os.getloadavg()[0]:.1f}")

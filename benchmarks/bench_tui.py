@@ -35,6 +35,10 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(REPO / "benchmarks"))
+
+from common import compile_package
+
 DATA = Path(os.environ.get("FOON_DATA", REPO.parent / "shared" / "foon-data"))
 UNIVERSAL = DATA / "universal" / "FOON.txt"
 FOON111 = DATA / "subgraphs" / "FOON-111"
@@ -73,9 +77,7 @@ print(f"{(created_wall - t0) * 1000:.1f}")
 
 
 def first_paint(root: Path, runs: int) -> None:
-    import compileall
-
-    compileall.compile_dir(REPO / "foon_tui", quiet=1)
+    compile_package()
     rows = []
     for _ in range(runs):
         env = {**os.environ, "BENCH_T0": repr(time.time()), "PYTHONPATH": str(REPO)}

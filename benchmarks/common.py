@@ -1,5 +1,5 @@
-"""The command line the benchmark scripts share: where the shared FOON data is, and
-how many runs to take the median of."""
+"""What the benchmark scripts share: the command line (where the shared FOON data is,
+how many runs to take the median of), and the package's bytecode compiled."""
 
 from __future__ import annotations
 
@@ -7,6 +7,8 @@ import argparse
 from pathlib import Path
 
 from tests.helpers.data import data_root
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def arguments(doc: str | None, runs: int) -> argparse.ArgumentParser:
@@ -18,3 +20,12 @@ def arguments(doc: str | None, runs: int) -> argparse.ArgumentParser:
                          "../shared/foon-data)")
     ap.add_argument("--runs", type=int, default=runs, help="runs per figure (the median)")
     return ap
+
+
+def compile_package() -> None:
+    """Compile the package's bytecode, as an install leaves it: whole-process figures then
+    time the command, not Python compiling the modules (with PYTHONDONTWRITEBYTECODE set,
+    every process would compile each module edited since its bytecode was written)."""
+    import compileall
+
+    compileall.compile_dir(REPO / "foon_tui", quiet=1)
