@@ -16,6 +16,7 @@ import functools
 import re
 from pathlib import Path
 
+from . import model
 from .diagnostics import Diagnostic
 from .errors import FoonError, os_reason, paused_gc
 from .limits import MAX_ID_DIGITS, is_ascii_digits, read_input
@@ -75,9 +76,11 @@ def _trim_caches() -> None:
 
 
 def clear_caches() -> None:
-    """Forget every node read so far (benchmarks: to time reading, not looking up)."""
+    """Forget every node read so far, and the interned keys (benchmarks: to time reading
+    as a new process does, not looking up)."""
     for cache in _CACHES:
         cache.clear()
+    model._KEYS.clear()
 
 
 class ObjectLines(Record):
