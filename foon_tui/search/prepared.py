@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 
 from ..errors import paused_gc
 from ..shapes import all_below, all_of, rows_below
-from .identity import Identity, View, item_identity, view_of
+from .identity import Identity, View, has_identity_beyond_label, item_identity, view_of
 
 if TYPE_CHECKING:  # the index is imported when one is used: a parse cache hit needs none
     from ..index import UniversalIndex
@@ -267,11 +267,11 @@ class PreparedFoon:
             self.producers.append([])
             by_label = self._by_label
             if by_label is not None:  # else made from the views on first use, this one too
-                hit = by_label.get(o.label)
-                if hit is None:
+                same = by_label.get(o.label)
+                if same is None:
                     by_label[o.label] = [n]
                 else:
-                    hit.append(n)
+                    same.append(n)
         self._node_memo[id(o)] = (o, n)  # the node is kept alive, so its id stays unique
         return n
 
@@ -283,7 +283,7 @@ class PreparedFoon:
         n_ing = len(ident.ingredients)
         weight_of.append(n_ing or 1)
         single_of.append(n_ing == 1)
-        made_of.append(bool(ident.states or ident.ingredients or ident.container))
+        made_of.append(has_identity_beyond_label(ident))
 
     def _facts(self) -> tuple[list[int], list[bool], list[bool]]:
         """:meth:`_note`'s lists, for every object (those read back are noted now)."""
