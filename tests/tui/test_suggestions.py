@@ -10,6 +10,19 @@ from tests.helpers.app import build, demo_copy, edit_config, settle
 pytestmark = pytest.mark.asyncio
 
 
+def refreshes(widget) -> list[bool]:
+    """From now on, whether each refresh of ``widget`` asks for a layout."""
+    layouts: list[bool] = []
+    original = widget.refresh
+
+    def counted(*regions, layout=False, **kwargs):
+        layouts.append(layout)
+        return original(*regions, layout=layout, **kwargs)
+
+    widget.refresh = counted
+    return layouts
+
+
 async def test_relation_list_is_match_then_count_with_the_top_row_highlighted(tmp_path):
     # issue 9: '[pla' in an output's 'in' state offered the unit's 'plastic bag' (rare)
     # above 'plate' (used more), so the shown counts and the order disagreed
@@ -65,14 +78,7 @@ async def test_the_box_only_grows_while_one_field_is_typed_in(tmp_path):
         box = app.query_one("#suggestions")
         first = box.region.size
         assert box.open and len(box._items) + 2 == first.height
-        layouts = []
-        original = box.refresh
-
-        def counted(*regions, layout=False, **kwargs):
-            layouts.append(layout)
-            return original(*regions, layout=layout, **kwargs)
-
-        box.refresh = counted
+        layouts = refreshes(box)
         await pilot.press("b")  # fewer items: the same box, repainted with no layout
         await pilot.pause()
         assert box.open and len(box._items) + 2 < first.height
@@ -98,19 +104,12 @@ async def test_the_diagnostics_only_grow_while_one_field_is_typed_in(tmp_path):
         await pilot.pause()
         grown = box.region.height
         assert grown > empty and "Empty unit" not in box.content.plain
-        layouts = []
-        original = box.refresh
-
-        def counted(*regions, layout=False, **kwargs):
-            layouts.append(layout)
-            return original(*regions, layout=layout, **kwargs)
-
-        box.refresh = counted
+        layouts = refreshes(box)
         await pilot.press("backspace")  # empty again: one line of text, the rows kept
         await pilot.pause()
         assert box.content.plain.startswith("Empty unit")
         assert box.region.height == grown and layouts and not any(layouts)
-        box.refresh = original
+        del box.refresh  # the class's own again
         editor._field(("motion", "label")).focus()
         await pilot.press("c")  # another field: sized for what it shows now
         await pilot.pause()
