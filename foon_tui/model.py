@@ -35,6 +35,11 @@ _KEYS: dict[tuple, tuple] = {}
 _KEYS_LIMIT = 1_000_000
 
 
+def forget_interned_keys() -> None:
+    """Empty the table of interned keys (benchmarks: to time keying as a new process does)."""
+    _KEYS.clear()
+
+
 def intern_key(key: tuple) -> tuple:
     hit = _KEYS.get(key)
     if hit is None:
@@ -180,19 +185,20 @@ def _label(cls: str, label) -> str:
     return label
 
 
-# The classes the parser builds by the thousand hold their slots in a plain base class.
-# Their __init__ fills a new value in as that class, with plain assignments (a third of
-# the cost of object.__setattr__ each: 0.38 instead of 0.94 µs for an object node), then
-# gives it its own class back, whose __setattr__ refuses every change.
+# The classes the parser builds by the thousand hold their slots (and FIELDS, the fields
+# in schema order) in a plain base class. Their __init__ fills a new value in as that
+# class, with plain assignments (a third of the cost of object.__setattr__ each: 0.38
+# instead of 0.94 µs for an object node), then gives it its own class back, whose
+# __setattr__ refuses every change.
 class _StateSlots:
-    __slots__ = ("label", "id", "related", "ingredients", "raw", "_key")
+    FIELDS = ("label", "id", "related", "ingredients", "raw")
+    __slots__ = (*FIELDS, "_key")
 
 
 @_value_class
 class State(_StateSlots, Value):
     """One state of an object, e.g. ``chopped``, ``in [bowl]``, ``contains {salt,pepper}``."""
 
-    FIELDS = ("label", "id", "related", "ingredients", "raw")
     __slots__ = ()
     _CACHES = ("_key",)
 
@@ -230,15 +236,14 @@ def state_text(s: State) -> str:
 
 
 class _ObjectNodeSlots:
-    __slots__ = ("label", "id", "motion_flag", "category", "marked", "states", "raw", "_key",
-                 "_memo")
+    FIELDS = ("label", "id", "motion_flag", "category", "marked", "states", "raw")
+    __slots__ = (*FIELDS, "_key", "_memo")
 
 
 @_value_class
 class ObjectNode(_ObjectNodeSlots, Value):
     """An object node: label, ordered states and, in the indexed dialect, its slot's flags."""
 
-    FIELDS = ("label", "id", "motion_flag", "category", "marked", "states", "raw")
     __slots__ = ()
     _CACHES = ("_key", "_memo")
 
@@ -304,12 +309,12 @@ class TimePoint(Value):
 
 
 class _TimeSpanSlots:
-    __slots__ = ("start", "end", "separator")
+    FIELDS = ("start", "end", "separator")
+    __slots__ = FIELDS
 
 
 @_value_class
 class TimeSpan(_TimeSpanSlots, Value):
-    FIELDS = ("start", "end", "separator")
     __slots__ = ()
 
     def __init__(self, start: TimePoint, end: TimePoint,
@@ -323,14 +328,14 @@ class TimeSpan(_TimeSpanSlots, Value):
 
 
 class _MotionSlots:
-    __slots__ = ("label", "id", "composite", "spans", "time_form", "raw")
+    FIELDS = ("label", "id", "composite", "spans", "time_form", "raw")
+    __slots__ = FIELDS
 
 
 @_value_class
 class Motion(_MotionSlots, Value):
     """The motion node of a unit."""
 
-    FIELDS = ("label", "id", "composite", "spans", "time_form", "raw")
     __slots__ = ()
 
     def __init__(self, label: str, id: int | None = None, composite: bool = False,
@@ -349,14 +354,14 @@ class Motion(_MotionSlots, Value):
 
 
 class _ProvenanceSlots:
-    __slots__ = ("file", "line", "source")
+    FIELDS = ("file", "line", "source")
+    __slots__ = FIELDS
 
 
 @_value_class
 class Provenance(_ProvenanceSlots, Value):
     """Where a unit was written: file, 1-based line of its first line, and video source."""
 
-    FIELDS = ("file", "line", "source")
     __slots__ = ()
 
     def __init__(self, file: str | None = None, line: int | None = None,
@@ -373,14 +378,14 @@ class Provenance(_ProvenanceSlots, Value):
 
 
 class _FunctionalUnitSlots:
-    __slots__ = ("inputs", "motion", "outputs", "provenance", "_key")
+    FIELDS = ("inputs", "motion", "outputs", "provenance")
+    __slots__ = (*FIELDS, "_key")
 
 
 @_value_class
 class FunctionalUnit(_FunctionalUnitSlots, Value):
     """Input objects -> one motion -> output objects."""
 
-    FIELDS = ("inputs", "motion", "outputs", "provenance")
     __slots__ = ()
     _CACHES = ("_key",)
 

@@ -80,7 +80,7 @@ def clear_caches() -> None:
     as a new process does, not looking up)."""
     for cache in _CACHES:
         cache.clear()
-    model._KEYS.clear()
+    model.forget_interned_keys()
 
 
 class ObjectLines(Record):
@@ -647,10 +647,7 @@ class _Parser:
             return
         n_before = len(self.diags)
         fields, ident = _split(raw)
-        label = fields[1].strip() if len(fields) > 1 else ""
-        composite = label.endswith("*")
-        if composite:
-            label = label[:-1].rstrip()
+        label, composite = motion_label(fields[1] if len(fields) > 1 else "")
         if not label:
             self._error(ln, len(fields[0]) + 1, "FOON102", "motion line has no label "
                         "(expected M<id><TAB>motion<TAB>start<TAB>end)")
@@ -735,6 +732,14 @@ class _Parser:
             return TimePoint(text.strip(), parsed.seconds, parsed.assumed)
         point = _POINTS[key] = TimePoint(text.strip(), parsed.seconds, parsed.assumed)
         return point
+
+
+def motion_label(field: str) -> tuple[str, bool]:
+    """A motion line's label field -> (label, composite): ``add*`` is a composite 'add'."""
+    label = field.strip()
+    if label.endswith("*"):
+        return label[:-1].rstrip(), True
+    return label, False
 
 
 def clean_point(text: str) -> TimePoint | None:

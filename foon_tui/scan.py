@@ -5,13 +5,15 @@ then units between ``//`` lines (the first ``//`` may be left out, and two may f
 each other), each unit optionally preceded by ``# Provenance:`` lines or blank lines.
 For those, :func:`scan` splits the text into units and each unit into object blocks
 with ``str.split`` (in C) and looks each block up whole, instead of classifying
-every line in Python. Nodes are still built by the full parser's own methods
-(:class:`foon_tui.parse._Parser`), so they are the same values.
+every line in Python. The commonest lines are built here directly, the others by the
+full parser's own methods (:class:`foon_tui.parse._Parser`); the nodes are the same
+values either way (tests/core/test_scan.py).
 
 Anything unusual (a lone carriage return or mixed line endings, a blank or odd line
-inside a unit, a comment inside a unit, a second motion, any diagnostic at all) makes :func:`scan` return None, and the
-caller runs the full parser, which has the exact diagnostics. So the fast path
-never has to know a diagnostic: it only ever reads files that have none.
+inside a unit, a comment inside a unit, a second motion, any diagnostic at all) makes
+:func:`scan` return None, and the caller runs the full parser, which has the exact
+diagnostics. So the fast path never has to know a diagnostic: it only ever reads files
+that have none.
 """
 
 from __future__ import annotations
@@ -20,7 +22,16 @@ import re
 
 from .limits import MAX_ID_DIGITS
 from .model import FunctionalUnit, Motion, ObjectNode, Provenance, State, TimeSpan
-from .parse import _MOTIONS, _OBJECTS, ParseResult, _good_id, _Parser, _split, clean_point
+from .parse import (
+    _MOTIONS,
+    _OBJECTS,
+    ParseResult,
+    _good_id,
+    _Parser,
+    _split,
+    clean_point,
+    motion_label,
+)
 from .times import Reading
 
 # An object block as the fast path takes it: "O" or "O<digits>" then a tab field (or the
@@ -201,11 +212,8 @@ def _plain_motion(raw: str) -> Motion | None:
     fields = raw.split("\t")
     if len(fields) != 4:
         return None
-    head, label, a, b = fields
-    label = label.strip()
-    composite = label[-1:] == "*"
-    if composite:
-        label = label[:-1].rstrip()
+    head, field, a, b = fields
+    label, composite = motion_label(field)
     if not label or a.count(":") == 2 or b.count(":") == 2:
         return None
     start, end = clean_point(a), clean_point(b)

@@ -60,12 +60,9 @@ def render_motion(m: Motion, dialect: Dialect) -> str:
     return line
 
 
-def _same(node, raw: str, canonical: str, dialect: Dialect) -> bool:
-    """Does ``raw`` still say what ``node`` says? Cheap when it is canonical."""
-    if raw == canonical:
-        return True
-    if _raw_dialect(raw) != dialect:
-        return False
+def _same(node, raw: str) -> bool:
+    """Does ``raw``, a line of the dialect being written but not in canonical form, still
+    say what ``node`` says? (It is read back.)"""
     from .parse import parse_text  # only for lines that are not canonical
 
     if isinstance(node, State):
@@ -104,7 +101,7 @@ def _line(node, canonical: str, dialect: Dialect, clean: bool = False) -> str:
         return raw
     one_line = raw is not None and "\n" not in raw
     # A line of the other dialect is never the same (merging FOON-111 to FOON.txt's form).
-    if one_line and _raw_dialect(raw) == dialect and _same(node, raw, canonical, dialect):
+    if one_line and _raw_dialect(raw) == dialect and _same(node, raw):
         return raw
     if clean:
         return canonical
@@ -165,10 +162,7 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     for tok in layout:
         if tok == "U":
             if u_i < len(units):
-                u = units[u_i]
-                if with_provenance:
-                    out += provenance_lines(u)
-                out += render_unit(u, d, clean)
+                _write_unit(out, units[u_i], d, clean, with_provenance)
                 u_i += 1
         elif tok == "#":
             if h_i < len(sub.headers):
@@ -182,7 +176,7 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     for u in sub.units[u_i:]:
         if not out or out[-1].strip() != "//":
             out.append("//")
-        out.extend(_unit_block(sub, u, d, clean))
+        _write_unit(out, u, d, clean, with_provenance)
         out.append("//")
     return out
 
@@ -196,9 +190,11 @@ def _after_headers(layout: tuple[str, ...]) -> int:
     return n
 
 
-def _unit_block(sub: Subgraph, u: FunctionalUnit, dialect: Dialect, clean: bool) -> list[str]:
-    lines = provenance_lines(u) if sub.provenance_comments else []
-    return lines + render_unit(u, dialect, clean)
+def _write_unit(out: list[str], u: FunctionalUnit, dialect: Dialect, clean: bool,
+                with_provenance: bool) -> None:
+    if with_provenance:
+        out += provenance_lines(u)
+    out += render_unit(u, dialect, clean)
 
 
 def write_text(sub: Subgraph, dialect: Dialect | None = None) -> str:
