@@ -196,7 +196,9 @@ def main() -> int:
         cpu, wall, rss = child([py, "-c", load_code, str(foon), "0", "search"], env)
         row("1M: load (parse, index, prepare), no cache (target <= 15 s)", cpu / 1000, "s",
             f"wall {wall / 1000:.1f} s, peak {rss:.0f} MB")
-        child([py, "-c", load_code, str(foon), "1", "search"], env)  # writes the entry
+        cpu, wall, rss = child([py, "-c", load_code, str(foon), "1", "search"], env)
+        row("1M: load that writes the parse cache entry", cpu / 1000, "s",
+            f"wall {wall / 1000:.1f} s, peak {rss:.0f} MB (target <= 4096 MB)")
         cpu, wall, rss = child([py, "-c", load_code, str(foon), "1", "search"], env)
         row("1M: search load from the parse cache (target <= 5 s)", cpu / 1000, "s",
             f"wall {wall / 1000:.1f} s, peak {rss:.0f} MB")

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from itertools import chain
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -488,41 +488,51 @@ def _form(v) -> str:
 
 
 # --- writing --------------------------------------------------------------------------
+# Units are encoded this many at a time, each batch written out as JSON before the next
+# is made: at 1M units the rows as Python lists would take GBs at once.
+_BATCH = 20_000
+
+
+class _Table:
+    """One node table of an entry: each node (by identity) numbered once, its row made
+    by ``row``; rows are taken out as JSON pieces (:meth:`flush`) as they come."""
+
+    def __init__(self, row: Callable) -> None:
+        self._row = row
+        self._numbers: dict[int, int] = {}
+        self._keep: list = []  # the nodes numbered by id(): kept alive so ids stay unique
+        self._rows: list = []  # rows not yet taken out
+        self.pieces: list[bytes] = []  # the rows so far, as JSON without the brackets
+
+    def __call__(self, node) -> int:
+        n = self._numbers.get(id(node))
+        if n is None:
+            n = self._numbers[id(node)] = len(self._keep)
+            self._keep.append(node)
+            self._rows.append(self._row(node))
+        return n
+
+    def flush(self, dumps: Callable[[object], bytes]) -> None:
+        if self._rows:
+            self.pieces.append(dumps(self._rows)[1:-1])
+            self._rows = []
+
+
 class _Tables:
     """The entry's node and name tables: each node (by identity) and name numbered once."""
 
     def __init__(self) -> None:
-        self.states: list = []
-        self.objects: list = []
-        self.motions: list = []
         self.names: dict[str, int] = {}  # file names and sources of provenance
-        self._numbers: dict[int, int] = {}
-        self._keep: list = []  # the nodes numbered by id(): kept alive so ids stay unique
-
-    def _number(self, node, rows: list, row) -> int:
-        n = self._numbers.get(id(node))
-        if n is None:
-            n = self._numbers[id(node)] = len(rows)
-            self._keep.append(node)
-            rows.append(row(node))
-        return n
-
-    def state(self, s: model.State) -> int:
-        return self._number(s, self.states, lambda s: [s.label, s.id, s.related,
-                                                       s.ingredients, s.raw])
-
-    def obj(self, o: model.ObjectNode) -> int:
-        return self._number(o, self.objects, lambda o: [
-            o.label, o.id, o.motion_flag, o.category, o.marked,
-            [self.state(s) for s in o.states], o.raw])
-
-    def motion(self, m: model.Motion | None) -> int:
-        if m is None:
-            return -1
-        return self._number(m, self.motions, lambda m: [
+        self.state = _Table(lambda s: [s.label, s.id, s.related, s.ingredients, s.raw])
+        self.obj = _Table(lambda o: [o.label, o.id, o.motion_flag, o.category, o.marked,
+                                     [self.state(s) for s in o.states], o.raw])
+        self.motion_table = _Table(lambda m: [
             m.label, m.id, m.composite, m.time_form, m.raw,
             [[s.start.text, s.start.seconds, s.start.assumed, s.end.text,
               s.end.seconds, s.end.assumed, s.separator] for s in m.spans]])
+
+    def motion(self, m: model.Motion | None) -> int:
+        return -1 if m is None else self.motion_table(m)
 
     def name(self, text: str | None) -> int:
         if text is None:
@@ -532,21 +542,64 @@ class _Tables:
             n = self.names[text] = len(self.names)
         return n
 
+    def flush(self, dumps: Callable[[object], bytes]) -> None:
+        for table in (self.state, self.obj, self.motion_table):
+            table.flush(dumps)
+
+
+def _json_list(pieces: list[bytes]) -> list[bytes]:
+    """A JSON list of the items in ``pieces`` (each some items, without brackets)."""
+    out = [b"["]
+    for piece in pieces:
+        if piece:
+            out += (b",", piece) if len(out) > 1 else (piece,)
+    out.append(b"]")
+    return out
+
+
+def _batches(items: Sequence, row: Callable, dumps: Callable[[object], bytes],
+             after: Callable[[], None] = lambda: None) -> list[bytes]:
+    """The rows of ``items`` as JSON pieces, :data:`_BATCH` rows at a time (``after``
+    runs after each batch)."""
+    pieces = []
+    for start in range(0, len(items), _BATCH):
+        pieces.append(dumps([row(x) for x in items[start:start + _BATCH]])[1:-1])
+        after()
+    return pieces
+
 
 def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalIndex,
-            prepared: PreparedFoon) -> tuple[dict, Callable[[], dict]]:
-    """(the parse part of an entry, what makes its search part): the parse part can be
-    written out and let go before the search part is made (at 1M units, GBs)."""
+            prepared: PreparedFoon, dumps: Callable[[object], bytes],
+            ) -> tuple[list[bytes], Callable[[], dict]]:
+    """(the parse part of an entry as JSON pieces, what makes its search part): the parse
+    part is made a batch at a time, and the search part only once it is done."""
     t = _Tables()
-    name = t.name
-    files = [_encode_file(r, blob, t.obj, t.motion, name)
-             for r, blob in zip(results, blobs, strict=True)]
+    name, obj, motion = t.name, t.obj, t.motion
+
+    def unit_row(u: model.FunctionalUnit) -> list:
+        return [[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
+                [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
+
+    def flush() -> None:  # the nodes a batch numbered go out with it
+        t.flush(dumps)
+
+    files = []  # each file's object, its units first: {"units":[...],"headers":...}
+    for f, (r, blob) in enumerate(zip(results, blobs, strict=True)):
+        files += (b"," if f else b"", b'{"units":',
+                  *_json_list(_batches(r.subgraph.units, unit_row, dumps, flush)),
+                  b",", dumps(_file_fields(r, blob))[1:])
     where = {id(u): (f, k) for f, r in enumerate(results) for k, u in enumerate(r.subgraph.units)}
-    rows = []
-    for u in index:  # each stored unit is one of the files' units; its copies, when several
+
+    def index_row(u: model.FunctionalUnit) -> list:
+        # Each stored unit is one of the files' units; its copies, when several.
         copies = index.provenance(u)
-        rows.append([*where[id(u)]] if copies == u.provenance else
-                    [*where[id(u)], [[name(p.file), p.line, name(p.source)] for p in copies]])
+        return ([*where[id(u)]] if copies == u.provenance else
+                [*where[id(u)], [[name(p.file), p.line, name(p.source)] for p in copies]])
+
+    rows = _json_list(_batches(list(index), index_row, dumps))
+    part = [b'{"states":', *_json_list(t.state.pieces), b',"objects":',
+            *_json_list(t.obj.pieces), b',"motions":', *_json_list(t.motion_table.pieces),
+            b',"files":[', *files, b'],"index":', *rows, b"}"]
 
     def search() -> dict:
         sources: list = []
@@ -557,28 +610,23 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                           for r in results],
                 "names": list(t.names), "sources": sources, "prepared": prepared.to_data()}
 
-    return {"states": t.states, "objects": t.objects, "motions": t.motions, "files": files,
-            "index": rows}, search
+    return part, search
 
 
-def _encode_file(r: ParseResult, blob: bytes, obj, motion, name) -> dict:
-    """One file's entry; ``obj``, ``motion`` and ``name`` number the nodes and names."""
-    from .parse import decoded, file_lines
+def _file_fields(r: ParseResult, blob: bytes) -> dict:
+    """One file's entry but its units (written a batch at a time, before these)."""
+    from .parse import decoded
 
-    sub = r.subgraph
+    sub, text = r.subgraph, decoded(blob)
     return {
         "headers": [[h.text, h.key, h.value] for h in sub.headers],
         "layout": sub.layout,
         "newline": sub.newline,
         "final_newline": sub.final_newline,
         "provenance_comments": sub.provenance_comments,
-        "units": [[[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
-                   [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
-                  for u in sub.units],
         "spans": r.unit_spans,
         # Most files' lines are read again from their bytes (at hand for the key).
-        "text_lines": (True if r.text_lines and r.text_lines == file_lines(decoded(blob))[0]
-                       else r.text_lines or False),
+        "text_lines": bool(text) if r.reads_as(text) else r.text_lines or False,
     }
 
 
@@ -589,13 +637,14 @@ def _write_entry(path: Path, key: str, results: list[ParseResult], blobs: list[b
     import orjson
 
     try:  # orjson writes no newline outside strings: the parts are one line each
-        parse_doc, search_doc = _encode(results, blobs, index, prepared)
-        parse_part = orjson.dumps(parse_doc)
-        del parse_doc
+        parse_part, search_doc = _encode(results, blobs, index, prepared, orjson.dumps)
         search = orjson.dumps(search_doc())
     except (TypeError, ValueError):  # e.g. a lone surrogate: such files go uncached
         return
-    digests = [blake2b(search).hexdigest(), blake2b(parse_part).hexdigest()]
+    parse_digest = blake2b()
+    for piece in parse_part:
+        parse_digest.update(piece)
+    digests = [blake2b(search).hexdigest(), parse_digest.hexdigest()]
     header = orjson.dumps({"format": FORMAT, "version": __version__, "key": key,
                            "digest": digests})
     try:
@@ -603,7 +652,7 @@ def _write_entry(path: Path, key: str, results: list[ParseResult], blobs: list[b
         fd, tmp = tempfile.mkstemp(prefix=f".{key[:16]}.", suffix=".tmp", dir=path.parent)
         try:
             with os.fdopen(fd, "wb") as fh:
-                for part in (header, b"\n", search, b"\n", parse_part):  # no copy of them joined
+                for part in (header, b"\n", search, b"\n", *parse_part):  # no copy of them joined
                     fh.write(part)
             os.replace(tmp, path)  # atomic: readers see the old entry or the new one
         except BaseException:

@@ -134,6 +134,14 @@ class ParseResult(Record):
             text = self._text = file_lines(text)[0]
         return text
 
+    def reads_as(self, text: str) -> bool:
+        """Whether the file's lines are those of ``text``: compared as texts while the
+        lines are not split yet (at a million units, millions of strings each way)."""
+        own = self._text
+        if type(own) is str and own == text:
+            return True
+        return self.text_lines == file_lines(text)[0]
+
     @property
     def lines(self) -> list[UnitLines]:
         """Line numbers of every node, worked out on demand (loading skips this)."""

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from foon_tui import cache
+from foon_tui import cache, parse
 from foon_tui.cli.dispatch import main
 from foon_tui.search import ALGORITHMS, Kitchen, PreparedFoon, search
 from foon_tui.tables import load_motion_rates, load_object_list, load_utensils
@@ -76,6 +76,30 @@ def test_every_algorithm_gives_the_same_tree_from_the_cache(universal_dir, xdg):
             if algorithm == "optimal" and not (ra.optimal and rb.optimal):
                 continue  # stopped by its time limit: which tree it had is a matter of time
             assert _figures(rb) == _figures(ra), (algorithm, goal.label)
+
+
+@pytest.mark.parametrize("batch", [1, 7, 500])
+def test_an_entry_written_a_batch_at_a_time_is_the_one_written_at_once(
+        foon111, tmp_path, monkeypatch, batch):
+    # FOON-111: many files, objects shared between them, units with several copies.
+    files = sorted(foon111.glob("*.txt"))[:12]
+    folders = []
+    for size in (batch, 10**9):
+        monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / str(size) / "xdg"))
+        monkeypatch.setattr(cache, "_BATCH", size)
+        parse.clear_caches()  # so both share nodes alike (the entry numbers them by id)
+        cache.load_cached(files)
+        folders.append(tmp_path / str(size) / "xdg" / "foon-tui")
+    (a,), (b,) = (_entries(f) for f in folders)
+    header_a, search_a, parse_a = a.read_bytes().split(b"\n")
+    header_b, search_b, parse_b = b.read_bytes().split(b"\n")
+    assert json.loads(parse_a) == json.loads(parse_b) and search_a == search_b
+    assert json.loads(header_a) == json.loads(header_b)  # the digests of the same bytes
+    assert any(len(row) == 3 for row in json.loads(parse_a)["index"])  # units with copies
+    _, fresh, _ = cache.load_cached(files, use_cache=False)
+    index, hit, _ = cache.load_cached(files)
+    assert _read(a, files) is not None
+    _same_results(fresh, hit)
 
 
 def test_files_with_errors_keep_their_diagnostics(tmp_path, xdg):
