@@ -41,12 +41,10 @@ def forget_interned_keys() -> None:
 
 
 def intern_key(key: tuple) -> tuple:
-    hit = _KEYS.get(key)
-    if hit is None:
-        if len(_KEYS) >= _KEYS_LIMIT:
-            _KEYS.clear()
-        _KEYS[key] = hit = key
-    return hit
+    """The one tuple equal to ``key`` (hashed once: a nested tuple keeps no hash)."""
+    if len(_KEYS) >= _KEYS_LIMIT:
+        _KEYS.clear()
+    return _KEYS.setdefault(key, key)
 
 
 class Value:
@@ -273,8 +271,7 @@ class ObjectNode(_ObjectNodeSlots, Value):
             keys = tuple(sorted([s._key or s.key for s in states]))
         else:
             keys = ()
-        k = (self.label, keys)
-        return _KEYS.get(k) or intern_key(k)
+        return intern_key((self.label, keys))
 
     def memo(self) -> dict:
         """Per-node store for values derived from it (renderings); a copy starts empty."""
