@@ -235,7 +235,7 @@ class PreparedFoon:
         self.ids: dict[Identity, int] = {}  # identity -> object number
         self.views: list[View] = []  # first view seen, for display
         self.producers: list[list[int]] = []  # object -> units making it, universal order
-        self._by_label: dict[str, list[int]] | None = {}  # see by_label
+        self._by_label: dict[str, list[int]] | None = None  # see by_label: made on first use
         self.units: list[FunctionalUnit] = []
         self.unit_in: list[tuple[int, ...]] = []
         self.unit_out: list[tuple[int, ...]] = []

@@ -415,6 +415,22 @@ def test_a_prepared_form_read_back_counts_a_new_object_once_by_its_label():
     assert all(len(set(ns)) == len(ns) for ns in prepared.by_label.values())
 
 
+@pytest.mark.parametrize("read_first", [False, True])
+def test_the_label_table_is_made_on_first_use_and_then_kept_up_to_date(read_first):
+    units = units_of(SOUP)
+    index = UniversalIndex(units[:2])
+    prepared = PreparedFoon(index)
+    assert prepared._by_label is None  # a search for a goal given in full needs none
+    if read_first:
+        assert prepared.by_label  # made now, then kept up to date by the next sync
+    for unit in units[2:]:
+        index.add(unit)
+        assert prepared.sync() is True
+    whole = PreparedFoon(UniversalIndex(units))
+    assert prepared.by_label == whole.by_label
+    assert sorted(n for ns in whole.by_label.values() for n in ns) == list(range(len(whole.views)))
+
+
 def test_a_result_keeps_its_steps_after_the_foon_is_rebuilt():
     units = units_of(SOUP)
     index = UniversalIndex(units)
