@@ -245,7 +245,8 @@ class PreparedFoon:
         # Per unit, (input position, its label) of inputs that hold one ingredient X beside
         # another input X in [that label]: left out when the label is a utensil.
         self.bundles: list[tuple[tuple[int, str], ...]] = []
-        self._node_memo: dict[int, tuple[ObjectNode, int]] = {}
+        # id(node) -> its object number; self.units hold the nodes, so no id is reused.
+        self._node_memo: dict[int, int] = {}
         self._states_memo: dict = {}  # see view_of
         self._object_facts: tuple[list[int], list[bool], list[bool]] = ([], [], [])
         self._sources: Callable[[int], Provenance | None] | None = None  # see from_data
@@ -254,9 +255,7 @@ class PreparedFoon:
         self.version += 1
 
     def _object(self, o: ObjectNode) -> int:
-        hit = self._node_memo.get(id(o))
-        if hit is not None and hit[0] is o:
-            return hit[1]
+        """The number of a node not in the memo yet (its unit is kept already)."""
         view = view_of(o, self._states_memo)
         n = self.ids.get(view.identity)
         if n is None:
@@ -272,7 +271,7 @@ class PreparedFoon:
                     by_label[o.label] = [n]
                 else:
                     same.append(n)
-        self._node_memo[id(o)] = (o, n)  # the node is kept alive, so its id stays unique
+        self._node_memo[id(o)] = n
         return n
 
     def _note(self, ident: Identity) -> None:
@@ -307,10 +306,9 @@ class PreparedFoon:
         weight_of, single_of, made_of = self._facts()
         for j, u in enumerate(units, start):
             keep(u)
-            ins = tuple([hit[1] if (hit := memo_get(id(o))) is not None and hit[0] is o
-                         else obj(o) for o in u.inputs])
-            outs = tuple([hit[1] if (hit := memo_get(id(o))) is not None and hit[0] is o
-                          else obj(o) for o in u.outputs])
+            ins = tuple([n if (n := memo_get(id(o))) is not None else obj(o) for o in u.inputs])
+            outs = tuple([n if (n := memo_get(id(o))) is not None else obj(o)
+                          for o in u.outputs])
             weights.append(sum(map(weight_of.__getitem__, ins)))
             all_bundles.append(_bundles(ins, views) if any(map(single_of.__getitem__, ins))
                                else ())
