@@ -257,10 +257,9 @@ class PreparedFoon:
     def _object(self, o: ObjectNode) -> int:
         """The number of a node not in the memo yet (its unit is kept already)."""
         view = view_of(o, self._states_memo)
-        n = self.ids.get(view.identity)
-        if n is None:
-            n = len(self.views)
-            self.ids[view.identity] = n
+        new = len(self.views)
+        n = self.ids.setdefault(view.identity, new)  # an identity is hashed once
+        if n == new:
             self.views.append(view)
             self._note(view.identity)
             self.producers.append([])
