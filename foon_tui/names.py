@@ -168,7 +168,7 @@ def subgraph_problems(sub: Subgraph, *, names: bool = True, strict: bool = True
 
 def _texts(units) -> tuple[list[str], list[str], list[int]]:
     """Every name (as :func:`unit_names` gives them), raw line and id of ``units``, each
-    shared node once."""
+    shared node (object, state, motion) once."""
     names: list[str] = []
     raws: list[str] = []
     ids: list[int] = []
@@ -187,6 +187,9 @@ def _texts(units) -> tuple[list[str], list[str], list[int]]:
             if o.id is not None:
                 add_id(o.id)
             for st in o.states:
+                if id(st) in seen:  # states are shared too (one per line read)
+                    continue
+                seen.add(id(st))
                 add(st.label)
                 names.extend(st.related or ())
                 names.extend(st.ingredients or ())
