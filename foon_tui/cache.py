@@ -23,9 +23,10 @@ entry leave one whole entry. A cache that cannot be read or written is simply no
 from __future__ import annotations
 
 import json
+import operator
 import os
 from collections.abc import Callable, Iterable, Sequence
-from itertools import chain
+from itertools import chain, starmap
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -573,6 +574,8 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
             ) -> tuple[list[bytes], Callable[[], dict]]:
     """(the parse part of an entry as JSON pieces, what makes its search part): the parse
     part is made a batch at a time, and the search part only once it is done."""
+    from .search.prepared import first_of
+
     t = _Tables()
     name, obj, motion = t.name, t.obj, t.motion
 
@@ -589,21 +592,28 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                   *_json_list(_batches(r.subgraph.units, unit_row, dumps, flush)),
                   b",", dumps(_file_fields(r, blob))[1:])
     where = {id(u): (f, k) for f, r in enumerate(results) for k, u in enumerate(r.subgraph.units)}
+    stored = list(index.with_copies())
 
-    def index_row(u: model.FunctionalUnit) -> list:
+    def index_row(stored_unit: tuple) -> list:
         # Each stored unit is one of the files' units; its copies, when several.
-        copies = index.provenance(u)
+        u, copies = stored_unit
         return ([*where[id(u)]] if copies == u.provenance else
                 [*where[id(u)], [[name(p.file), p.line, name(p.source)] for p in copies]])
 
-    rows = _json_list(_batches(list(index), index_row, dumps))
+    rows = _json_list(_batches(stored, index_row, dumps))
     part = [b'{"states":', *_json_list(t.state.pieces), b',"objects":',
             *_json_list(t.obj.pieces), b',"motions":', *_json_list(t.motion_table.pieces),
             b',"files":[', *files, b'],"index":', *rows, b"}"]
 
     def search() -> dict:
         sources: list = []
-        for p in map(prepared.sources(), range(len(prepared))):
+        if len(prepared) == len(stored) and all(map(operator.is_, prepared.units,
+                                                    map(operator.itemgetter(0), stored))):
+            # Numbered as the index holds them (as built here): first copies without a key.
+            firsts = starmap(first_of, stored)
+        else:
+            firsts = map(prepared.sources(), range(len(prepared)))
+        for p in firsts:
             sources += (-2, None, -1) if p is None else (name(p.file), p.line, name(p.source))
         return {"files": [[r.path, r.subgraph.dialect, len(r.subgraph.units),
                            [[d.line, d.col, d.code, d.message] for d in r.diagnostics]]

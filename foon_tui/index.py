@@ -316,6 +316,14 @@ class UniversalIndex:
         key = unit if isinstance(unit, tuple) else unit.key
         return tuple(self._prov.get(key, ()))
 
+    def with_copies(self) -> Iterator[tuple[FunctionalUnit, tuple[Provenance, ...]]]:
+        """Each stored unit with the provenance of every copy, in order, as
+        :meth:`provenance` gives it; no key is hashed (both tables keep the units' order)."""
+        pending = self._pending
+        if pending is not None:
+            return zip(pending[0], map(tuple, pending[1]))
+        return zip(self._units.values(), map(tuple, self._prov.values()))
+
     def _pending_at(self) -> dict[int, int]:
         """id() of each unit of an unkeyed index -> its place (the units are kept alive)."""
         at = self.__dict__.get("_at")

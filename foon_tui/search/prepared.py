@@ -399,8 +399,12 @@ class PreparedFoon:
 
 def first_copy(index: UniversalIndex | None, unit: FunctionalUnit) -> Provenance | None:
     """Where ``unit`` was first written: the first of its copies in ``index``."""
-    provs = index.provenance(unit) if index is not None else unit.provenance
-    return provs[0] if provs else (unit.provenance[0] if unit.provenance else None)
+    return first_of(unit, index.provenance(unit) if index is not None else unit.provenance)
+
+
+def first_of(unit: FunctionalUnit, copies: Sequence[Provenance]) -> Provenance | None:
+    """The first of ``copies`` (a unit's, in an index), or else the unit's own first."""
+    return copies[0] if copies else (unit.provenance[0] if unit.provenance else None)
 
 
 class LazyUnits(Sequence):

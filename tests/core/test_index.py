@@ -175,3 +175,25 @@ def test_bulk_loaded_units_change_as_units_added_one_by_one():
     assert [ix.provenance(units[1]) for ix in (bulk, one_by_one)] == \
         [(Provenance(file="d.txt", line=3),)] * 2
     assert bulk.remove(units[2]) and units[2] not in bulk
+
+
+def test_every_unit_with_its_copies_in_order_as_provenance_gives_them():
+    def pairs(ix):
+        return [(u, ix.provenance(u)) for u in ix]
+
+    onion = obj("onion", State(label="chopped"))
+    units = [unit("chop", [obj("onion")], [onion]),
+             unit("fry", [onion], [obj("onion", State(label="fried"))], file="b.txt", line=4),
+             unit("boil", [onion], [obj("onion", State(label="boiled"))], file="b.txt", line=9)]
+    copies = [(*units[0].provenance, Provenance(file="c.txt", line=7)), units[1].provenance,
+              units[2].provenance]
+    ix = UniversalIndex.of_distinct(units, copies)  # not keyed yet
+    assert list(ix.with_copies()) == list(zip(units, copies)) == pairs(ix)
+    built = UniversalIndex(units)
+    again = units[1].model_copy(update={"provenance": (Provenance(file="d.txt"),)})
+    assert not built.add(again).added
+    assert built.remove(units[0], units[0].provenance[0])  # its only copy: it goes
+    built.add(units[0])  # back, now last
+    assert [u for u, _ in built.with_copies()] == [units[1], units[2], units[0]]
+    assert list(built.with_copies()) == pairs(built)
+    assert dict(built.with_copies())[units[1]] == (units[1].provenance[0], Provenance("d.txt"))
