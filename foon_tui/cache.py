@@ -500,15 +500,15 @@ class _Table:
 
     def __init__(self, row: Callable) -> None:
         self._row = row
-        self._numbers: dict[int, int] = {}
+        self.numbers: dict[int, int] = {}  # id(node) -> its number
         self._keep: list = []  # the nodes numbered by id(): kept alive so ids stay unique
         self._rows: list = []  # rows not yet taken out
         self.pieces: list[bytes] = []  # the rows so far, as JSON without the brackets
 
     def __call__(self, node) -> int:
-        n = self._numbers.get(id(node))
+        n = self.numbers.get(id(node))
         if n is None:
-            n = self._numbers[id(node)] = len(self._keep)
+            n = self.numbers[id(node)] = len(self._keep)
             self._keep.append(node)
             self._rows.append(self._row(node))
         return n
@@ -527,13 +527,10 @@ class _Tables:
         self.state = _Table(lambda s: [s.label, s.id, s.related, s.ingredients, s.raw])
         self.obj = _Table(lambda o: [o.label, o.id, o.motion_flag, o.category, o.marked,
                                      [self.state(s) for s in o.states], o.raw])
-        self.motion_table = _Table(lambda m: [
+        self.motion = _Table(lambda m: [
             m.label, m.id, m.composite, m.time_form, m.raw,
             [[s.start.text, s.start.seconds, s.start.assumed, s.end.text,
               s.end.seconds, s.end.assumed, s.separator] for s in m.spans]])
-
-    def motion(self, m: model.Motion | None) -> int:
-        return -1 if m is None else self.motion_table(m)
 
     def name(self, text: str | None) -> int:
         if text is None:
@@ -544,7 +541,7 @@ class _Tables:
         return n
 
     def flush(self, dumps: Callable[[object], bytes]) -> None:
-        for table in (self.state, self.obj, self.motion_table):
+        for table in (self.state, self.obj, self.motion):
             table.flush(dumps)
 
 
@@ -579,8 +576,13 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
     t = _Tables()
     name, obj, motion = t.name, t.obj, t.motion
 
+    numbered = obj.numbers.get  # most nodes recur: their number without a call
+
     def unit_row(u: model.FunctionalUnit) -> list:
-        return [[obj(o) for o in u.inputs], motion(u.motion), [obj(o) for o in u.outputs],
+        m = u.motion
+        return [[n if (n := numbered(id(o))) is not None else obj(o) for o in u.inputs],
+                -1 if m is None else motion(m),
+                [n if (n := numbered(id(o))) is not None else obj(o) for o in u.outputs],
                 [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
 
     def flush() -> None:  # the nodes a batch numbered go out with it
@@ -602,7 +604,7 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
 
     rows = _json_list(_batches(stored, index_row, dumps))
     part = [b'{"states":', *_json_list(t.state.pieces), b',"objects":',
-            *_json_list(t.obj.pieces), b',"motions":', *_json_list(t.motion_table.pieces),
+            *_json_list(t.obj.pieces), b',"motions":', *_json_list(t.motion.pieces),
             b',"files":[', *files, b'],"index":', *rows, b"}"]
 
     def search() -> dict:
