@@ -4,6 +4,7 @@ the commands they sent, and waiting for a clip to load."""
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 from typing import Any
 
@@ -55,8 +56,18 @@ async def press(pilot, pane: VideoPane, *keys: str) -> None:
 
 
 async def loaded(pilot, pane: VideoPane) -> None:
+    """Wait until the clip is open and shown: mpv has sent the playback-restart that ends
+    loading, so a test's first seek waits for its own (not for that one)."""
     await until(pilot, lambda: pane.state.connected and pane.state.loaded
                 and pane.state.duration and pane.state.time_pos is not None, "the clip to load")
+    client = pane.controller.client
+    # mpv's "seeking" is true until playback has (re)started; its reply comes after the
+    # playback-restart event on the same socket, so that event is handled by then.
+    deadline = time.monotonic() + 10
+    while await client.get_property("seeking"):
+        if time.monotonic() > deadline:
+            raise AssertionError("timed out waiting for the clip to be shown")
+        await pilot.pause(0.02)
 
 
 def demo_with_clip(tmp_path: Path, clip: Path) -> Path:

@@ -21,7 +21,7 @@ from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
 from tests.helpers.app import build, demo_copy, settle
 from tests.helpers.binaries import make_clip
-from tests.helpers.video import demo_with_clip
+from tests.helpers.video import demo_with_clip, loaded
 
 pytestmark = pytest.mark.mpv
 
@@ -59,11 +59,6 @@ async def until(pilot, predicate, what: str) -> None:
         if time.monotonic() > deadline:
             raise AssertionError(f"timed out waiting for {what}")
         await pilot.pause(0.02)
-
-
-async def loaded(pilot, pane: VideoPane) -> None:
-    await until(pilot, lambda: pane.state.connected and pane.state.loaded
-                and pane.state.duration and pane.state.time_pos is not None, "the video")
 
 
 async def keys(pilot, pane: VideoPane, *names: str, seek: bool = True) -> float:

@@ -150,7 +150,11 @@ async def mpv_process() -> AsyncIterator[MpvProcess]:
 @pytest.fixture
 async def player(mpv_process: MpvProcess, clip: Path) -> AsyncIterator[MpvClient]:
     client = await mpv_process.client(backoff_initial=0.02, backoff_max=0.2)
+    # Loading ends in a playback-restart of its own (the first frame shown): wait for it,
+    # or a test's first settled() takes it for its seek's and steps a seek still running.
+    shown = client.expect_event("playback-restart")
     await client.load(clip)
+    await asyncio.wait_for(shown, TIMEOUT)
     yield client
     await client.close()
 
