@@ -32,15 +32,11 @@ from foon_tui.merge import merged_subgraph
 from foon_tui.write import write_text
 
 
-def clear_caches() -> None:
-    parse.clear_caches()
-
-
 def timed(fn, runs: int) -> tuple[float, float]:
     """(median, min) wall time in ms over ``runs`` fresh runs."""
     times = []
     for _ in range(runs):
-        clear_caches()
+        parse.clear_caches()
         gc.collect()
         t = time.perf_counter()
         fn()

@@ -41,14 +41,10 @@ from foon_tui.merge import merged_subgraph
 from foon_tui.write import write_text
 
 
-def clear_caches() -> None:
-    parse.clear_caches()
-
-
 def in_process(fn, runs: int) -> float:
     times = []
     for _ in range(runs):
-        clear_caches()
+        parse.clear_caches()
         gc.collect()
         with paused_gc():  # as the CLI runs every command (and leaves without a collection)
             t = time.process_time()  # CPU: on a shared machine wall time measures the others

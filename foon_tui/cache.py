@@ -498,8 +498,8 @@ class _Table:
     """One node table of an entry: each node (by identity) numbered once, its row made
     by ``row``; rows are taken out as JSON pieces (:meth:`flush`) as they come."""
 
-    def __init__(self, row: Callable) -> None:
-        self._row = row
+    def __init__(self, row: Callable, dumps: Callable[[object], bytes]) -> None:
+        self._row, self._dumps = row, dumps
         self.numbers: dict[int, int] = {}  # id(node) -> its number
         self._keep: list = []  # the nodes numbered by id(): kept alive so ids stay unique
         self._rows: list = []  # rows not yet taken out
@@ -513,24 +513,24 @@ class _Table:
             self._rows.append(self._row(node))
         return n
 
-    def flush(self, dumps: Callable[[object], bytes]) -> None:
+    def flush(self) -> None:
         if self._rows:
-            self.pieces.append(dumps(self._rows)[1:-1])
+            self.pieces.append(self._dumps(self._rows)[1:-1])
             self._rows = []
 
 
 class _Tables:
     """The entry's node and name tables: each node (by identity) and name numbered once."""
 
-    def __init__(self) -> None:
+    def __init__(self, dumps: Callable[[object], bytes]) -> None:
         self.names: dict[str, int] = {}  # file names and sources of provenance
-        self.state = _Table(lambda s: [s.label, s.id, s.related, s.ingredients, s.raw])
+        self.state = _Table(lambda s: [s.label, s.id, s.related, s.ingredients, s.raw], dumps)
         self.obj = _Table(lambda o: [o.label, o.id, o.motion_flag, o.category, o.marked,
-                                     [self.state(s) for s in o.states], o.raw])
+                                     [self.state(s) for s in o.states], o.raw], dumps)
         self.motion = _Table(lambda m: [
             m.label, m.id, m.composite, m.time_form, m.raw,
             [[s.start.text, s.start.seconds, s.start.assumed, s.end.text,
-              s.end.seconds, s.end.assumed, s.separator] for s in m.spans]])
+              s.end.seconds, s.end.assumed, s.separator] for s in m.spans]], dumps)
 
     def name(self, text: str | None) -> int:
         if text is None:
@@ -540,17 +540,17 @@ class _Tables:
             n = self.names[text] = len(self.names)
         return n
 
-    def flush(self, dumps: Callable[[object], bytes]) -> None:
+    def flush(self) -> None:
+        """Take out the rows numbered so far (after each batch of units)."""
         for table in (self.state, self.obj, self.motion):
-            table.flush(dumps)
+            table.flush()
 
 
 def _json_list(pieces: list[bytes]) -> list[bytes]:
     """A JSON list of the items in ``pieces`` (each some items, without brackets)."""
     out = [b"["]
-    for piece in pieces:
-        if piece:
-            out += (b",", piece) if len(out) > 1 else (piece,)
+    for i, piece in enumerate(pieces):
+        out += (b",", piece) if i else (piece,)
     out.append(b"]")
     return out
 
@@ -573,7 +573,7 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
     part is made a batch at a time, and the search part only once it is done."""
     from .search.prepared import first_of
 
-    t = _Tables()
+    t = _Tables(dumps)
     name, obj, motion = t.name, t.obj, t.motion
 
     numbered = obj.numbers.get  # most nodes recur: their number without a call
@@ -585,13 +585,10 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
                 [n if (n := numbered(id(o))) is not None else obj(o) for o in u.outputs],
                 [[name(p.file), p.line, name(p.source)] for p in u.provenance]]
 
-    def flush() -> None:  # the nodes a batch numbered go out with it
-        t.flush(dumps)
-
     files = []  # each file's object, its units first: {"units":[...],"headers":...}
     for f, (r, blob) in enumerate(zip(results, blobs, strict=True)):
         files += (b"," if f else b"", b'{"units":',
-                  *_json_list(_batches(r.subgraph.units, unit_row, dumps, flush)),
+                  *_json_list(_batches(r.subgraph.units, unit_row, dumps, t.flush)),
                   b",", dumps(_file_fields(r, blob))[1:])
     where = {id(u): (f, k) for f, r in enumerate(results) for k, u in enumerate(r.subgraph.units)}
     stored = list(index.with_copies())
@@ -608,14 +605,13 @@ def _encode(results: list[ParseResult], blobs: list[bytes], index: UniversalInde
             b',"files":[', *files, b'],"index":', *rows, b"}"]
 
     def search() -> dict:
+        # The entry's prepared form is built from the index, so it numbers the index's
+        # units in order: their first copies come from the index without a key.
+        if len(prepared) != len(stored) or not all(map(operator.is_, prepared.units,
+                                                       map(operator.itemgetter(0), stored))):
+            raise ValueError("the prepared form does not number the index's units")
         sources: list = []
-        if len(prepared) == len(stored) and all(map(operator.is_, prepared.units,
-                                                    map(operator.itemgetter(0), stored))):
-            # Numbered as the index holds them (as built here): first copies without a key.
-            firsts = starmap(first_of, stored)
-        else:
-            firsts = map(prepared.sources(), range(len(prepared)))
-        for p in firsts:
+        for p in starmap(first_of, stored):
             sources += (-2, None, -1) if p is None else (name(p.file), p.line, name(p.source))
         return {"files": [[r.path, r.subgraph.dialect, len(r.subgraph.units),
                            [[d.line, d.col, d.code, d.message] for d in r.diagnostics]]

@@ -246,10 +246,7 @@ class UniversalIndex:
             for key, prov in self._prov.items():
                 for p in prov:
                     if p.file is not None:
-                        files = by_file.get(p.file)
-                        if files is None:
-                            files = by_file[p.file] = {}
-                        files[key] = None
+                        by_file.setdefault(p.file, {})[key] = None
             self._by_file = by_file
         return by_file
 

@@ -723,23 +723,24 @@ class _Parser:
 
     def _point(self, ln: int, col: int, text: str) -> TimePoint:
         # The reading only tells how a:b:c reads: other files never work it out.
-        three = text.count(":") == 2
-        if not three:
+        if text.count(":") != 2:
             point = clean_point(text)
             if point is not None:
                 return point
-        key = (text, self.reading) if three else text
-        point = _POINTS.get(key)
-        if point is not None:  # only clean times are cached: a hit has no diagnostic
-            return point
-        parsed = parse_time(text, self.reading if three else Reading.HUNDREDTHS)
-        if parsed.error:
-            if parsed.code == "FOON401":
-                parsed = parse_time(text, self.reading, self.expect())
-            self._error(ln, col, parsed.code or "FOON401", parsed.error)
-            return TimePoint(text.strip(), parsed.seconds, parsed.assumed)
-        point = _POINTS[key] = TimePoint(text.strip(), parsed.seconds, parsed.assumed)
-        return point
+            parsed = parse_time(text, Reading.HUNDREDTHS)  # it has an error: say which
+        else:
+            key = (text, self.reading)
+            point = _POINTS.get(key)
+            if point is not None:  # only clean times are cached: a hit has no diagnostic
+                return point
+            parsed = parse_time(text, self.reading)
+            if not parsed.error:
+                point = _POINTS[key] = TimePoint(text.strip(), parsed.seconds, parsed.assumed)
+                return point
+        if parsed.code == "FOON401":
+            parsed = parse_time(text, self.reading, self.expect())
+        self._error(ln, col, parsed.code or "FOON401", parsed.error)
+        return TimePoint(text.strip(), parsed.seconds, parsed.assumed)
 
 
 def motion_label(field: str) -> tuple[str, bool]:

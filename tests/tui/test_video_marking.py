@@ -11,7 +11,6 @@ from __future__ import annotations
 import asyncio
 import os
 import signal
-import time
 from pathlib import Path
 
 import pytest
@@ -19,7 +18,7 @@ import pytest
 from foon_tui.parse import read_file
 from foon_tui.tui.widgets.video.pane import VideoPane
 from foon_tui.tui.widgets.video.timelog_view import TimelogView
-from tests.helpers.app import build, demo_copy, settle
+from tests.helpers.app import build, demo_copy, settle, until
 from tests.helpers.binaries import make_clip
 from tests.helpers.video import demo_with_clip, loaded
 
@@ -51,14 +50,6 @@ def set_video_config(root: Path, **values: object) -> None:
         lines[at] = f"{key} = {shown}\n"
         text = "".join(lines)
     config.write_text(text)
-
-
-async def until(pilot, predicate, what: str) -> None:
-    deadline = time.monotonic() + TIMEOUT
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        await pilot.pause(0.02)
 
 
 async def keys(pilot, pane: VideoPane, *names: str, seek: bool = True) -> float:
