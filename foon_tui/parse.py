@@ -312,6 +312,8 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
 def newline_of(text: str) -> str:
     # CRLF only when every line ends so: in a file of mixed endings each line keeps
     # its own '\r', so the file still writes back byte for byte.
+    if "\r" not in text:  # one quick pass for most files, not two counts
+        return "\n"
     crlf = text.count("\r\n")
     return "\r\n" if crlf and crlf == text.count("\n") else "\n"
 
@@ -337,10 +339,11 @@ def decoded(data: bytes) -> str:
 
 
 class _Parser:
-    def __init__(self, text: str, path: str, reading: Reading | None = None) -> None:
+    def __init__(self, text: str, path: str, reading: Reading | None = None,
+                 newline: str | None = None) -> None:
         self.path = path
         self.text = text
-        self.newline = newline_of(text)
+        self.newline = newline or newline_of(text)  # the fast reader knows it already
         self.final_newline = text.endswith("\n")
         self.diags: list[Diagnostic] = []
         self.headers: list[Header] = []

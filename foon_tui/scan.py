@@ -52,15 +52,14 @@ def _node_head(line: str, kind: str) -> bool:
 
 def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | None:
     """The parse of a plain file, the same as the full parser's; None when not plain."""
-    plain = text
+    plain, newline = text, "\n"
     if "\r" in text:
-        crlf = text.count("\r\n")
-        if crlf != text.count("\r") or crlf != text.count("\n"):
+        plain, newline = text.replace("\r\n", "\n"), "\r\n"  # the lines the parser reads
+        if "\r" in plain or len(text) - len(plain) != plain.count("\n"):
             return None  # a lone carriage return, or mixed endings (each line keeps its \r)
-        plain = text.replace("\r\n", "\n")  # the lines the full parser reads
     if not plain.endswith("\n//\n"):
         return None
-    p = _Parser(text, path, reading)
+    p = _Parser(text, path, reading, newline)
     try:
         _scan(p, plain)
     except _Unusual:
