@@ -450,8 +450,17 @@ class _Parser:
 
     # --- main loop -------------------------------------------------------
     def run(self) -> ParseResult:
+        self.read(1, len(self.lines))
+        self._close_unit(len(self.lines))
+        return self.finish()
+
+    def read(self, first: int, last: int) -> None:
+        """Read lines ``first`` to ``last`` (1-based): the whole file, or the part of it
+        that the fast reader hands over (it starts where no unit is open)."""
         state_line, motion_line = self._state_line, self._motion_line
-        for ln, raw in enumerate(self.lines, start=1):
+        lines = self.lines
+        for ln, raw in enumerate(lines if first == 1 and last == len(lines)
+                                 else lines[first - 1:last], start=first):
             kind = raw[:1]
             if kind == "S" or kind == "O" or kind == "M":
                 tab = raw.find("\t")
@@ -487,8 +496,6 @@ class _Parser:
                 self._comment_line(ln, raw)
             else:
                 self._bad_kind(ln, raw, head.strip())
-        self._close_unit(len(self.lines))
-        return self.finish()
 
     def finish(self) -> ParseResult:
         sub = Subgraph.model_construct(

@@ -9,11 +9,14 @@ every line in Python. The commonest lines are built here directly, the others by
 full parser's own methods (:class:`foon_tui.parse._Parser`); the nodes are the same
 values either way (tests/core/test_scan.py).
 
-Anything unusual (a lone carriage return or mixed line endings, a blank or odd line
-inside a unit, a comment inside a unit, a second motion, any diagnostic at all) makes
-:func:`scan` return None, and the caller runs the full parser, which has the exact
-diagnostics. So the fast path never has to know a diagnostic: it only ever reads files
-that have none.
+Anything unusual between two ``//`` lines (a blank or odd line inside a unit, a
+comment inside a unit, a second motion, any line the parser has something to say
+about) hands those lines to the full parser, which reads them with its exact
+diagnostics, and the fast reader goes on after the next ``//``. So the fast path never
+has to know a diagnostic: it only ever builds what reads cleanly. A file the fast
+reader cannot split into units at all (a lone carriage return or mixed line endings,
+a line that starts with ``//`` and says more, no ``//`` at the end) makes :func:`scan`
+return None, and the caller runs the full parser on all of it.
 """
 
 from __future__ import annotations
@@ -42,7 +45,11 @@ _BLOCK = re.compile(f"O{_ID}(?:\t[^\n]*)?(?:\nS{_ID}(?:\t[^\n]*)?)*")
 
 
 class _Unusual(Exception):
-    """Hand the file to the full parser."""
+    """Hand the lines from ``line`` (1-based) to the next '//' to the full parser; the
+    whole file when raised without one."""
+
+    def __init__(self, line: int = 0) -> None:
+        self.line = line
 
 
 def _node_head(line: str, kind: str) -> bool:
@@ -64,8 +71,6 @@ def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | 
         _scan(p, plain)
     except _Unusual:
         return None
-    if p.diags:
-        return None
     return p.finish()
 
 
@@ -82,7 +87,15 @@ def _scan(p: _Parser, text: str) -> None:
         if piece:
             if piece[0] != "\n":
                 raise _Unusual  # a line starting with '//' that is not '//'
-            ln = _between(p, piece, ln)
+            try:
+                ln = _between(p, piece, ln)
+            except _Unusual as unusual:
+                if not unusual.line:
+                    raise
+                last = ln + piece.count("\n")  # the piece's last line, before its '//'
+                p.read(unusual.line, last)
+                p._close_unit(last)  # as the parser does at the '//' line
+                ln = last
         layout.append("//")
         ln += 1  # the '//' line
 
@@ -101,7 +114,7 @@ def _between(p: _Parser, body: str, ln: int) -> int:
             elif not line:
                 p.layout.append(line)  # a blank line outside a unit is kept where it is
             else:
-                raise _Unusual  # a state first, an indented line, junk
+                raise _Unusual(ln + 1)  # a state first, an indented line, junk
             ln += 1
             if nl < 0:
                 return ln  # no unit here
@@ -109,43 +122,59 @@ def _between(p: _Parser, body: str, ln: int) -> int:
             first = chunk[:1]
         body = "\n" + chunk
     start = ln + 1
-    if p.dialect is None:
-        head = body[1:].split("\t", 1)[0]
-        p.dialect = "indexed" if len(head) > 1 else "unindexed"
-    # Split at the motion line: there is at most one.
-    at = body.find("\nM")
-    if at >= 0:
-        if body.find("\nM", at + 2) >= 0:
-            raise _Unusual
-        eol = body.find("\n", at + 1)
-        motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
-        # A line cached as a motion was a clean M line (three-part times are cached per
-        # reading, and such a line has two colons).
-        motion = _MOTIONS.get(motion_raw) if motion_raw.count(":") < 2 else None
-        if motion is None:
-            if not _node_head(motion_raw, "M"):
+    # The unit's own lines: anything unusual in them leaves the parser as it found it
+    # (a unit is added only at the end) and hands them to the full parser. The parser's
+    # methods report into an empty list meanwhile, so "a diagnostic" means one of these.
+    diags, dialect = p.diags, p.dialect
+    kept = len(diags)  # the file's diagnostics so far, from units the parser read
+    if kept:
+        p.diags = []
+    try:
+        if dialect is None:
+            head = body[1:].split("\t", 1)[0]
+            p.dialect = "indexed" if len(head) > 1 else "unindexed"
+        # Split at the motion line: there is at most one.
+        at = body.find("\nM")
+        if at >= 0:
+            if body.find("\nM", at + 2) >= 0:
                 raise _Unusual
-            motion = _plain_motion(motion_raw)
-        if motion is None:
-            p.motion = None
-            p._motion_line(start + body.count("\n", 0, at), motion_raw)
-            if p.diags:
-                raise _Unusual
-            motion = p.motion
-        inputs = _objects(p, body[:at]) if at else ()
-        outputs = _objects(p, body[eol:]) if eol >= 0 else ()
-    else:
-        inputs, motion, outputs = _objects(p, body), None, ()
-    if p.pending_prov:
-        prov = tuple(p.pending_prov)
-        p.pending_prov = []
-    else:
-        prov = (Provenance(p.path, start, p.source),)
-    p.units.append(FunctionalUnit(inputs, motion, outputs, prov))
-    ln += body.count("\n")
-    p.unit_spans.append((start, ln))
-    p.layout.append("U")
-    return ln
+            eol = body.find("\n", at + 1)
+            motion_raw = body[at + 1:] if eol < 0 else body[at + 1:eol]
+            # A line cached as a motion was a clean M line (three-part times are cached per
+            # reading, and such a line has two colons).
+            motion = _MOTIONS.get(motion_raw) if motion_raw.count(":") < 2 else None
+            if motion is None:
+                if not _node_head(motion_raw, "M"):
+                    raise _Unusual
+                motion = _plain_motion(motion_raw)
+            if motion is None:
+                p.motion = None
+                p._motion_line(start + body.count("\n", 0, at), motion_raw)
+                if p.diags:
+                    raise _Unusual
+                motion = p.motion
+            inputs = _objects(p, body[:at]) if at else ()
+            outputs = _objects(p, body[eol:]) if eol >= 0 else ()
+        else:
+            inputs, motion, outputs = _objects(p, body), None, ()
+        if p.pending_prov:
+            prov = tuple(p.pending_prov)
+            p.pending_prov = []
+        else:
+            prov = (Provenance(p.path, start, p.source),)
+        p.units.append(FunctionalUnit(inputs, motion, outputs, prov))
+        end = ln + body.count("\n")
+        p.unit_spans.append((start, end))
+        p.layout.append("U")
+    except _Unusual:
+        del diags[kept:]
+        p.diags = diags
+        p.dialect = dialect
+        p._reset_unit()
+        raise _Unusual(start) from None
+    if kept:
+        p.diags = diags
+    return end
 
 
 def _objects(p: _Parser, text: str) -> tuple[ObjectNode, ...]:

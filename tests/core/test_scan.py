@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from unittest import mock
+
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -37,13 +39,27 @@ def _written(sub) -> str:
 
 
 def _check(text: str) -> parse.ParseResult | None:
-    """Both paths on ``text``; the fast one may decline, never disagree."""
+    """Both paths on ``text``; the fast one may decline a whole file, never disagree."""
     fast = scan.scan(text, "f.txt")
     if fast is not None:
         _same(_full(text), fast)
-        assert not fast.diagnostics
     _same(_full(text), parse.parse_text(text, "f.txt"))
     return fast
+
+
+def _handed_over(text: str) -> list[tuple[int, int]] | None:
+    """The line ranges the fast reader hands to the full parser; None when it declines
+    the whole file."""
+    ranges: list[tuple[int, int]] = []
+    read = parse._Parser.read
+
+    def spy(self, first: int, last: int) -> None:
+        ranges.append((first, last))
+        read(self, first, last)
+
+    with mock.patch.object(parse._Parser, "read", spy):
+        fast = scan.scan(text, "f.txt")
+    return None if fast is None else ranges
 
 
 def test_plain_files_of_both_dialects_take_the_fast_path():
@@ -95,25 +111,63 @@ def test_shared_files_agree(universal_dir, foon111):
     assert taken >= 2  # the universal FOON and many subgraphs are plain
 
 
-def test_unusual_files_go_to_the_full_parser():
+def test_files_that_do_not_split_into_units_go_to_the_full_parser():
     for text in [
-        "//\nO\tegg\n\nM\tcrack\n//\n",  # blank line in a unit
         "//\nO\tegg\rM\tcrack\r\n//\r\n",  # a lone CR
         "//\nO\tegg\r\r\nM\tcrack\r\n//\r\n",  # CR CR LF
-        "//\nS\twhole\nO\tegg\nM\tcrack\n//\n",  # state first: FOON105
-        "//\nO\tegg\nM\tcrack\nM\tboil\n//\n",  # two motions: FOON204
-        "//\nO\tegg\n# note\nM\tcrack\n//\n",  # a comment inside a unit
-        "//\nOx\tegg\nM\tcrack\n//\n",  # bad id: FOON103
-        "//\nO1\tegg\nM2\tcrack\t0:01\t0:04\n//\n",  # no motion flag: FOON104
-        "//\nO\tegg\nM\tcrack\n\n//\n",  # a blank line ending a unit
-        "//\nO\tegg\nM\tcrack\n \n//\n",  # a line of spaces between units
         "//\nO\tegg\nM\tcrack\n// \n",  # '//' with a space
         "//\nO\tegg\nM\tcrack\n//x\n//\n",  # a line starting with '//'
         "O\tegg\r\nM\tcrack\n//\r\n",  # mixed line endings: each line keeps its CR
         "//\nO\tegg\nM\tcrack\n",  # no closing //
-        "//\nO0\tegg\t0\nMO0\tcrack\nO0\tegg\t0\n//\n",  # bad motion id: FOON103
     ]:
         assert _check(text) is None, text
+
+
+GOOD = "O\tsalt\nM\tpour\nO\tbowl\n"  # lines 2-4 of each text below, then '//'
+
+
+def test_an_unusual_unit_alone_goes_to_the_full_parser():
+    """The lines between two '//' that hold something unusual are read by the full
+    parser, with its diagnostics; the units around them stay on the fast path."""
+    for bad in [
+        "O\tegg\n\nM\tcrack\n",  # blank line in a unit
+        "S\twhole\nO\tegg\nM\tcrack\n",  # state first: FOON105
+        "O\tegg\nM\tcrack\nM\tboil\n",  # two motions: FOON204
+        "O\tegg\n# note\nM\tcrack\n",  # a comment inside a unit
+        "Ox\tegg\nM\tcrack\n",  # bad id: FOON103
+        "O1\tegg\nM2\tcrack\t0:01\t0:04\n",  # no motion flag: FOON104
+        "O\tegg\nM\tcrack\n\n",  # a blank line ending a unit
+        "O\tegg\nM\tcrack\n \n",  # a line of spaces between units
+        "O0\tegg\t0\nMO0\tcrack\nO0\tegg\t0\n",  # bad motion id: FOON103
+        "# Provenance: a.txt:3\n\nS\tx\n",  # comments read fast, then junk
+        "O\tegg\nS\tin\t[]\nM\tcrack\n",  # empty list: FOON107
+    ]:
+        text = f"//\n{GOOD}//\n{bad}//\n{GOOD}//\n"
+        fast = _check(text)
+        assert fast is not None and len(fast.subgraph.units) >= 2, bad
+        first = 6 + (2 if bad.startswith("#") else 0)  # after the comment and blank line
+        assert _handed_over(text) == [(first, 5 + bad.count("\n"))], bad
+        assert [u.motion.label for u in (fast.subgraph.units[0], fast.subgraph.units[-1])] \
+            == ["pour", "pour"]
+        # First (the dialect is its to say), then again after the parser's diagnostics.
+        assert _check(f"{bad}//\n{GOOD}//\n{bad}//\n{GOOD}//\n") is not None, bad
+
+
+def test_defective_foon111_files_hand_only_their_defective_units_over(foon111):
+    files, _ = expand_paths([foon111])
+    defective = 0
+    for path in files:
+        text = path.read_bytes().decode("utf-8", errors="replace").removeprefix("\ufeff")
+        full = _full(text)
+        if not full.diagnostics:
+            continue
+        defective += 1
+        assert _check(text) is not None, path
+        ranges = _handed_over(text)
+        assert all(any(a <= d.line <= b for a, b in ranges) for d in full.diagnostics), path
+        handed = sum(b - a + 1 for a, b in ranges)
+        assert handed < len(full.text_lines) // 2, (path, ranges)
+    assert defective >= 5  # FOON-111 has real defects
 
 
 @FEWER
@@ -174,8 +228,9 @@ def test_state_lines_with_lists_read_the_same_both_ways():
         parse._OBJECTS.clear()
         obj = "O1\tegg\t1" if line.startswith("S1") else "O\tegg"
         motion = "M1\tcrack\t0:01\t0:02" if line.startswith("S1") else "M\tcrack"
-        got = _check(f"//\n{obj}\n{line}\n{motion}\n//\n")
-        assert (got is not None) == fast, line
+        text = f"//\n{obj}\n{line}\n{motion}\n//\n"
+        _check(text)
+        assert (_handed_over(text) == []) == fast, line
 
 
 def test_motion_lines_with_times_read_the_same_both_ways():
@@ -200,11 +255,11 @@ def test_both_readers_share_one_node_per_object_block():
     """The full parser and the fast reader key object blocks alike (parse._OBJECTS)."""
     block = "O\tsalt shared\nS\tin\t[cup]\n"
     plain = f"//\n{block}M\tpour\nO\tbowl\n//\n"
-    odd = f"//\nO\tegg\n\nM\tcrack\n//\n{block}M\tpour\nO\tbowl\n//\n"  # blank line: full parser
+    odd = f"//\nO\tegg\nM\tcrack\n//\n{block}\nM\tpour\nO\tbowl\n//\n"  # blank line: full parser
     for first, second in ((plain, odd), (odd.replace("salt", "pepper"),
                                          plain.replace("salt", "pepper"))):
         parse._OBJECTS.clear()
         a = parse.parse_text(first, "a.txt").subgraph.units[-1].inputs[0]
         b = parse.parse_text(second, "b.txt").subgraph.units[-1].inputs[0]
         assert a is b and a.raw.endswith("shared")
-    assert scan.scan(odd, "c.txt") is None and scan.scan(plain, "c.txt") is not None
+    assert _handed_over(odd) == [(5, 9)] and _handed_over(plain) == []
