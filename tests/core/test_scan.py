@@ -47,6 +47,11 @@ def _check(text: str) -> parse.ParseResult | None:
     return fast
 
 
+def _fast(text: str) -> bool:
+    """Both paths agree on ``text``, and the fast one read all of it itself."""
+    return _check(text) is not None and _handed_over(text) == []
+
+
 def _handed_over(text: str) -> list[tuple[int, int]] | None:
     """The line ranges the fast reader hands to the full parser; None when it declines
     the whole file."""
@@ -68,7 +73,7 @@ def test_plain_files_of_both_dialects_take_the_fast_path():
                "S4\tin\t[bowl]\n//\nO5\tsalt\t0\nM6\tpour\t<0:04,0:07>\nO7\tbowl\t0\n"
                "S8\tcontains\t{salt,egg}\n//\n")
     for text in (unindexed, indexed, indexed.replace("\n", "\r\n")):
-        assert _check(text) is not None
+        assert _fast(text)
 
 
 def test_files_without_a_first_rule_or_with_empty_units_take_the_fast_path():
@@ -81,8 +86,7 @@ def test_files_without_a_first_rule_or_with_empty_units_take_the_fast_path():
         "# only a header\n//\n",
         "O\tegg\r\nM\tcrack\r\n//\r\n//\r\n",
     ]:
-        fast = _check(text)
-        assert fast is not None, text
+        assert _fast(text), text
 
 
 def test_every_clean_foon111_file_takes_the_fast_path(foon111):
@@ -90,7 +94,7 @@ def test_every_clean_foon111_file_takes_the_fast_path(foon111):
     for path in files:
         text = path.read_bytes().decode("utf-8", errors="replace").removeprefix("\ufeff")
         if not _full(text).diagnostics:
-            assert _check(text) is not None, path
+            assert _fast(text), path
 
 
 def test_merged_output_with_provenance_lines_takes_the_fast_path(foon111):
@@ -98,7 +102,7 @@ def test_merged_output_with_provenance_lines_takes_the_fast_path(foon111):
     clean = [f for f in files if parse.read_file(f).ok and not parse.read_file(f).diagnostics]
     text = write_text(merged_subgraph(merge_paths(clean[:40] + clean[:5]).index))
     fast = _check(text)
-    assert fast is not None and fast.subgraph.provenance_comments
+    assert _fast(text) and fast.subgraph.provenance_comments
     assert all(p.line for u in fast.subgraph.units for p in u.provenance)
 
 
@@ -107,7 +111,7 @@ def test_shared_files_agree(universal_dir, foon111):
     taken = 0
     for path in [universal_dir / "FOON.txt", *files]:
         text = path.read_bytes().decode("utf-8", errors="replace").removeprefix("\ufeff")
-        taken += _check(text) is not None
+        taken += _fast(text)
     assert taken >= 2  # the universal FOON and many subgraphs are plain
 
 
@@ -173,7 +177,7 @@ def test_defective_foon111_files_hand_only_their_defective_units_over(foon111):
 @FEWER
 @given(subgraphs())
 def test_generated_subgraphs_read_the_same_both_ways(sub):
-    assert _check(write_text(sub)) is not None or any(
+    assert _fast(write_text(sub)) or any(
         s.related and len(set(s.related)) < len(s.related)  # FOON109: twice in one [..]
         for u in sub.units for o in (*u.inputs, *u.outputs) for s in o.states)
 
@@ -196,8 +200,7 @@ def test_layouts_between_units_read_the_same_both_ways(sub, drop_first, extras):
         for k, extra in sorted(((rules[at % len(rules)] + 1, extra) for at, extra in extras),
                                reverse=True):
             lines[k:k] = [extra] if extra == "//" else [extra, "//"]
-    fast = _check("\n".join(lines))
-    assert fast is not None or any(
+    assert _fast("\n".join(lines)) or any(
         s.related and len(set(s.related)) < len(s.related)  # FOON109: twice in one [..]
         for u in sub.units for o in (*u.inputs, *u.outputs) for s in o.states)
 
