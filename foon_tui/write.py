@@ -113,26 +113,36 @@ def _line(node, canonical: str, dialect: Dialect, clean: bool = False) -> str:
     raise UnsafeText(f"refusing to write FOON text: {problem}")
 
 
-def render_object(o: ObjectNode, dialect: Dialect, clean: bool = False) -> list[str]:
-    # Parsed objects are shared between units (and immutable), so each is rendered once
-    # per dialect: the node's memo keeps its lines under the dialect's name.
+def render_object(o: ObjectNode, dialect: Dialect, clean: bool = False,
+                  states: dict[int, str] | None = None) -> list[str]:
+    """An object's lines. Parsed objects are shared between units (and immutable), so
+    each is rendered once per dialect: the node's memo keeps its lines under the
+    dialect's name. ``states``, id() of a state -> its line, does the same for states,
+    which are shared across objects, while the caller keeps them alive."""
     memo = o.memo()
     cached = memo.get(dialect)
     if cached is None:
         cached = [_line(o, render_object_line(o, dialect), dialect, clean)]
-        cached += [_line(s, render_state(s, dialect), dialect, clean) for s in o.states]
+        if states is None:
+            states = {}
+        for s in o.states:
+            line = states.get(id(s))
+            if line is None:
+                line = states[id(s)] = _line(s, render_state(s, dialect), dialect, clean)
+            cached.append(line)
         memo[dialect] = cached
     return cached
 
 
-def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False) -> list[str]:
+def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False,
+                states: dict[int, str] | None = None) -> list[str]:
     lines: list[str] = []
     for o in u.inputs:
-        lines += render_object(o, dialect, clean)
+        lines += render_object(o, dialect, clean, states)
     if u.motion is not None:
         lines.append(_line(u.motion, render_motion(u.motion, dialect), dialect, clean))
     for o in u.outputs:
-        lines += render_object(o, dialect, clean)
+        lines += render_object(o, dialect, clean, states)
     return lines
 
 
@@ -158,11 +168,12 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     layout = sub.layout if sub.layout is not None else canonical_layout(sub)
     out: list[str] = []
     units, with_provenance = sub.units, sub.provenance_comments
+    states: dict[int, str] = {}  # each state's line (see render_object): sub keeps them
     h_i = u_i = 0
     for tok in layout:
         if tok == "U":
             if u_i < len(units):
-                _write_unit(out, units[u_i], d, clean, with_provenance)
+                _write_unit(out, units[u_i], d, clean, with_provenance, states)
                 u_i += 1
         elif tok == "#":
             if h_i < len(sub.headers):
@@ -176,7 +187,7 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     for u in sub.units[u_i:]:
         if not out or out[-1].strip() != "//":
             out.append("//")
-        _write_unit(out, u, d, clean, with_provenance)
+        _write_unit(out, u, d, clean, with_provenance, states)
         out.append("//")
     return out
 
@@ -191,10 +202,10 @@ def _after_headers(layout: tuple[str, ...]) -> int:
 
 
 def _write_unit(out: list[str], u: FunctionalUnit, dialect: Dialect, clean: bool,
-                with_provenance: bool) -> None:
+                with_provenance: bool, states: dict[int, str]) -> None:
     if with_provenance:
         out += provenance_lines(u)
-    out += render_unit(u, dialect, clean)
+    out += render_unit(u, dialect, clean, states)
 
 
 def write_text(sub: Subgraph, dialect: Dialect | None = None) -> str:
