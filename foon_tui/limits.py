@@ -74,13 +74,20 @@ def read_input(path: str | Path) -> bytes:
                             "give the path of a file", str(path), exit_code=EXIT_USAGE)
         if info.st_size > limit:
             raise too_big(path, limit)
-        with os.fdopen(fd, "rb", closefd=False) as fh:
-            data = fh.read(limit + 1)
+        # os.read of the size fstat gave (and on to the end, for a file that grows or
+        # does not know its size); a buffered read(limit + 1) allocates the whole limit.
+        parts, n = [], 0
+        while n <= limit:
+            chunk = os.read(fd, min(limit + 1 - n, max(info.st_size + 1 - n, 1 << 16)))
+            if not chunk:
+                break
+            parts.append(chunk)
+            n += len(chunk)
     finally:
         os.close(fd)
-    if len(data) > limit:  # it grew while we read it
+    if n > limit:  # it grew while we read it
         raise too_big(path, limit)
-    return data
+    return parts[0] if len(parts) == 1 else b"".join(parts)
 
 
 def too_big(path: str | Path, limit: int) -> FoonError:
