@@ -160,7 +160,9 @@ def _store(self, *values) -> None:
 
 
 class _cached_key:
-    """A value's identity key: worked out on first use, then kept in its ``_key`` slot."""
+    """A value's identity key: worked out on first use by ``compute``, which keeps it in
+    the value's ``_key`` slot (the unit's key calls its objects' directly: one call each
+    instead of three)."""
 
     __slots__ = ("compute",)
 
@@ -170,11 +172,46 @@ class _cached_key:
     def __get__(self, value, cls=None):
         if value is None:
             return self
-        k = value._key
-        if k is None:
-            k = self.compute(value)
-            _set(value, "_key", k)
-        return k
+        return value._key or self.compute(value)
+
+
+# Identity keys, each kept in its value's _key slot once worked out (see _cached_key).
+def _state_key(s: State) -> StateKey:
+    if s.ingredients is not None:
+        k = (s.label, "{", tuple(sorted(s.ingredients)))
+    elif s.related is not None:
+        k = (s.label, "[", tuple(sorted(s.related)))
+    else:
+        k = (s.label, "", ())
+    _set(s, "_key", k)
+    return k
+
+
+def _object_key(o: ObjectNode) -> ObjectKey:
+    states = o.states  # most objects have one or two states: no list, no sort
+    if len(states) == 1:
+        s = states[0]
+        keys: tuple = (s._key or _state_key(s),)
+    elif states:
+        keys = tuple(sorted([s._key or _state_key(s) for s in states]))
+    else:
+        keys = ()
+    k = intern_key((o.label, keys))
+    _set(o, "_key", k)
+    return k
+
+
+def _unit_key(u: FunctionalUnit) -> UnitKey:
+    # An object's cached key is read straight from its slot when it is there.
+    outputs = u.outputs
+    k = (
+        u.motion.label if u.motion else "",
+        tuple(sorted([o._key or _object_key(o) for o in u.inputs])),
+        (outputs[0]._key or _object_key(outputs[0]),) if len(outputs) == 1
+        else tuple(sorted([o._key or _object_key(o) for o in outputs])),
+    )
+    _set(u, "_key", k)
+    return k
 
 
 def _label(cls: str, label) -> str:
@@ -215,13 +252,8 @@ class State(_StateSlots, Value):
         self._key = None
         self.__class__ = cls
 
-    @_cached_key
-    def key(self) -> StateKey:
-        if self.ingredients is not None:
-            return (self.label, "{", tuple(sorted(self.ingredients)))
-        if self.related is not None:
-            return (self.label, "[", tuple(sorted(self.related)))
-        return (self.label, "", ())
+    key = _cached_key(_state_key)
+
 
 
 def state_text(s: State) -> str:
@@ -261,17 +293,7 @@ class ObjectNode(_ObjectNodeSlots, Value):
         self._memo = None
         self.__class__ = cls
 
-    @_cached_key
-    def key(self) -> ObjectKey:
-        states = self.states  # most objects have one or two states: no list, no sort
-        if len(states) == 1:
-            s = states[0]
-            keys: tuple = (s._key or s.key,)
-        elif states:
-            keys = tuple(sorted([s._key or s.key for s in states]))
-        else:
-            keys = ()
-        return intern_key((self.label, keys))
+    key = _cached_key(_object_key)
 
     def memo(self) -> dict:
         """Per-node store for values derived from it (renderings); a copy starts empty."""
@@ -288,6 +310,7 @@ class ObjectNode(_ObjectNodeSlots, Value):
             if s.label == "in" and s.related and len(s.related) == 1:
                 return s.related[0]
         return None
+
 
 
 @_value_class
@@ -398,16 +421,8 @@ class FunctionalUnit(_FunctionalUnitSlots, Value):
         self._key = None
         self.__class__ = cls
 
-    @_cached_key
-    def key(self) -> UnitKey:
-        # An object's cached key is read straight from its slot when it is there.
-        outputs = self.outputs
-        return (
-            self.motion.label if self.motion else "",
-            tuple(sorted([o._key or o.key for o in self.inputs])),
-            (outputs[0]._key or outputs[0].key,) if len(outputs) == 1
-            else tuple(sorted([o._key or o.key for o in outputs])),
-        )
+    key = _cached_key(_unit_key)
+
 
 
 @_value_class
