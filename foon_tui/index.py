@@ -20,6 +20,7 @@ from .model import (
     Provenance,
     Subgraph,
     UnitKey,
+    unit_key,
 )
 from .records import FrozenRecord, _set
 
@@ -100,12 +101,32 @@ def _bump(counter: Counter[str], label: str, sign: int) -> None:
         del counter[label]
 
 
+class _Copies:
+    """A stored unit whose copies are not just its own provenance (a duplicate was added,
+    a copy removed, or it came with several): its first copy and the ordered set of all."""
+
+    __slots__ = ("copies", "unit")
+
+    def __init__(self, unit: FunctionalUnit, copies: Iterable[Provenance]) -> None:
+        self.unit = unit
+        self.copies: dict[Provenance, None] = dict.fromkeys(copies)
+
+
+def _unit_of(v: FunctionalUnit | _Copies) -> FunctionalUnit:
+    return v.unit if type(v) is _Copies else v
+
+
+def _copies(v: FunctionalUnit | _Copies) -> dict[Provenance, None] | tuple[Provenance, ...]:
+    return v.copies if type(v) is _Copies else v.provenance
+
+
 class UniversalIndex:
     def __init__(self, units: Iterable[FunctionalUnit] = ()) -> None:
-        self._units: dict[UnitKey, FunctionalUnit] = {}
-        # The copies of each unit: an ordered set (a dict), or the unit's own provenance
-        # tuple while it has one copy (nearly every unit: no dict each, see _copies_of).
-        self._prov: dict[UnitKey, dict[Provenance, None] | tuple[Provenance, ...]] = {}
+        # Key -> the stored unit. Its copies are its own provenance, so nearly every unit
+        # is stored as it is: one table, one hash of its key; the others are wrapped in a
+        # _Copies (counted, so that iterating an index without any unwraps nothing).
+        self._units: dict[UnitKey, FunctionalUnit | _Copies] = {}
+        self._wrapped = 0
         # File -> keys of its units; None after a bulk load until something needs it (a
         # merge or a search never does): see _files.
         self._by_file: dict[str, dict[UnitKey, None]] | None = {}
@@ -129,23 +150,26 @@ class UniversalIndex:
         stored unit's provenance (all that a search does) cost no identity key at all.
         """
         self = cls()
-        del self._units, self._prov, self._by_file  # made by __getattr__ on first need
+        del self._units, self._by_file  # made by __getattr__ on first need
         self._pending = (units, copies)
         return self
 
     def __getattr__(self, name: str):
         # Only reached when a table is missing: an of_distinct index, keyed on first need.
         pending = self.__dict__.get("_pending")
-        if pending is None or name not in ("_units", "_prov", "_by_file"):
+        if pending is None or name not in ("_units", "_by_file"):
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
-        units_by_key: dict[UnitKey, FunctionalUnit] = {}
-        prov: dict[UnitKey, dict[Provenance, None]] = {}
+        stored: dict[UnitKey, FunctionalUnit | _Copies] = {}
+        wrapped = 0
         with paused_gc():
             for unit, copies in zip(*pending):
-                key = unit.key
-                units_by_key[key] = unit
-                prov[key] = dict.fromkeys(copies)
-        self._units, self._prov, self._by_file = units_by_key, prov, None  # see _files
+                copies = tuple(copies)
+                if copies == unit.provenance and len(copies) <= 1:
+                    stored[unit.key] = unit
+                else:
+                    stored[unit.key] = _Copies(unit, copies)
+                    wrapped += 1
+        self._units, self._by_file, self._wrapped = stored, None, wrapped  # see _files
         self._pending = None
         return getattr(self, name)
 
@@ -160,22 +184,24 @@ class UniversalIndex:
                 for u in units:
                     self.add(u)
             return
-        stored, provs = self._units, self._prov
-        setdefault = provs.setdefault
+        stored = self._units
+        setdefault = stored.setdefault
         n = 0
         with paused_gc():
             for u in units:
                 n += 1
-                key = u.key
-                copies = u.provenance
-                before = len(provs)
-                prov = setdefault(key, copies if len(copies) <= 1 else dict.fromkeys(copies))
-                if len(provs) != before:  # a new unit: one hash of its key for both tables
-                    stored[key] = u
-                else:
-                    copies = [p for p in copies if p not in prov]
-                    if copies:
-                        self._copies_of(key).update(dict.fromkeys(copies))
+                key = u._key or unit_key(u)
+                before = len(stored)
+                have = setdefault(key, u)
+                if len(stored) != before:  # a new unit
+                    if len(u.provenance) > 1:
+                        stored[key] = _Copies(u, u.provenance)
+                        self._wrapped += 1
+                    continue
+                known = _copies(have)
+                copies = [p for p in u.provenance if p not in known]
+                if copies:
+                    self._copies_of(key).update(dict.fromkeys(copies))
         if n:
             self._by_file = None
         self.version += n
@@ -185,7 +211,8 @@ class UniversalIndex:
         """Add one unit; O(1) expected in the number of units already stored (and copies)."""
         key = unit.key
         by_file = self._by_file  # kept up to date only once it is made
-        if key in self._prov:
+        have = self._units.get(key)
+        if have is not None:
             prov = self._copies_of(key)
             for p in unit.provenance:
                 if p not in prov:  # a dict used as an ordered set: O(1) for duplicates
@@ -193,10 +220,13 @@ class UniversalIndex:
                     if p.file is not None and by_file is not None:
                         by_file.setdefault(p.file, {})[key] = None
             self.version += 1
-            return AddResult(False, self._units[key], prov)
+            return AddResult(False, _unit_of(have), prov)
         self.version += 1
-        self._units[key] = unit
-        self._prov[key] = dict.fromkeys(unit.provenance)
+        if len(unit.provenance) > 1:
+            self._units[key] = _Copies(unit, unit.provenance)
+            self._wrapped += 1
+        else:
+            self._units[key] = unit
         for p in unit.provenance:
             if p.file is not None and by_file is not None:
                 by_file.setdefault(p.file, {})[key] = None
@@ -207,7 +237,7 @@ class UniversalIndex:
     def remove(self, unit: FunctionalUnit | UnitKey, provenance: Provenance | None = None) -> bool:
         """Drop one copy (``provenance``) or the whole unit; the unit goes once no copy is left."""
         key = unit if isinstance(unit, tuple) else unit.key
-        if key not in self._prov:
+        if key not in self._units:
             return False
         prov = self._copies_of(key)
         if provenance is None:
@@ -229,7 +259,7 @@ class UniversalIndex:
         """Drop every copy that came from ``file`` (before re-adding its new contents)."""
         keys = list(self._files().pop(file, {}))
         for key in keys:
-            if key not in self._prov:
+            if key not in self._units:
                 continue
             prov = self._copies_of(key)
             for p in [p for p in prov if p.file == file]:
@@ -243,32 +273,36 @@ class UniversalIndex:
         by_file = self._by_file
         if by_file is None:
             by_file = {}
-            for key, prov in self._prov.items():
-                for p in prov:
+            for key, v in self._units.items():
+                for p in _copies(v):
                     if p.file is not None:
                         by_file.setdefault(p.file, {})[key] = None
             self._by_file = by_file
         return by_file
 
     def _copies_of(self, key: UnitKey) -> dict[Provenance, None]:
-        """The ordered set of a stored unit's copies, made from its own tuple if need be."""
-        prov = self._prov[key]
-        if type(prov) is tuple:
-            prov = self._prov[key] = dict.fromkeys(prov)
-        return prov
+        """The ordered set of a stored unit's copies, to change: the unit is wrapped first
+        if it was stored as it is."""
+        v = self._units[key]
+        if type(v) is _Copies:
+            return v.copies
+        wrapped = self._units[key] = _Copies(v, v.provenance)
+        self._wrapped += 1
+        return wrapped.copies
 
     def _drop_if_gone(self, key: UnitKey, prov: dict[Provenance, None]) -> None:
         if not prov:
-            stored = self._units.pop(key)
-            del self._prov[key]
+            v = self._units.pop(key)
+            if type(v) is _Copies:
+                self._wrapped -= 1
             if self._lookups is not None:
-                self._lookups.count(key, stored, -1)
+                self._lookups.count(key, _unit_of(v), -1)
 
     def _look(self) -> _Lookups:
         if self._lookups is None:
             lookups = _Lookups()
-            for key, unit in self._units.items():
-                lookups.count(key, unit, +1)
+            for key, v in self._units.items():
+                lookups.count(key, _unit_of(v), +1)
             self._lookups = lookups
         return self._lookups
 
@@ -294,7 +328,10 @@ class UniversalIndex:
 
     def __iter__(self) -> Iterator[FunctionalUnit]:
         pending = self._pending
-        return iter(pending[0]) if pending is not None else iter(self._units.values())
+        if pending is not None:
+            return iter(pending[0])
+        values = self._units.values()
+        return iter(values) if not self._wrapped else map(_unit_of, values)
 
     def __contains__(self, unit: FunctionalUnit | UnitKey) -> bool:
         key = unit if isinstance(unit, tuple) else unit.key
@@ -302,7 +339,8 @@ class UniversalIndex:
 
     def get(self, unit: FunctionalUnit | UnitKey) -> FunctionalUnit | None:
         key = unit if isinstance(unit, tuple) else unit.key
-        return self._units.get(key)
+        v = self._units.get(key)
+        return None if v is None else _unit_of(v)
 
     def provenance(self, unit: FunctionalUnit | UnitKey) -> tuple[Provenance, ...]:
         pending = self._pending
@@ -311,15 +349,16 @@ class UniversalIndex:
             if at is not None and pending[0][at] is unit:
                 return tuple(pending[1][at])
         key = unit if isinstance(unit, tuple) else unit.key
-        return tuple(self._prov.get(key, ()))
+        v = self._units.get(key)
+        return () if v is None else tuple(_copies(v))
 
     def with_copies(self) -> Iterator[tuple[FunctionalUnit, tuple[Provenance, ...]]]:
         """Each stored unit with the provenance of every copy, in order, as
-        :meth:`provenance` gives it; no key is hashed (both tables keep the units' order)."""
+        :meth:`provenance` gives it; no key is hashed."""
         pending = self._pending
         if pending is not None:
             return zip(pending[0], map(tuple, pending[1]))
-        return zip(self._units.values(), map(tuple, self._prov.values()))
+        return ((_unit_of(v), tuple(_copies(v))) for v in self._units.values())
 
     def _pending_at(self) -> dict[int, int]:
         """id() of each unit of an unkeyed index -> its place (the units are kept alive)."""
@@ -330,20 +369,24 @@ class UniversalIndex:
 
     def units(self) -> list[FunctionalUnit]:
         """Units in insertion order, each with the provenance of all its copies."""
+        values = self._units.values()
+        if not self._wrapped:
+            return list(values)
         out = []
-        prov = self._prov
-        for k, u in self._units.items():
-            p = tuple(prov[k])
-            out.append(u if p == u.provenance else u.model_copy(update={"provenance": p}))
+        for v in values:
+            if type(v) is _Copies:
+                u, p = v.unit, tuple(v.copies)
+                v = u if p == u.provenance else u.model_copy(update={"provenance": p})
+            out.append(v)
         return out
 
     def producers(self, obj: ObjectNode | ObjectKey) -> list[FunctionalUnit]:
         key = obj if isinstance(obj, tuple) else obj.key
-        return [self._units[k] for k in self._look().producers.get(key, ())]
+        return [_unit_of(self._units[k]) for k in self._look().producers.get(key, ())]
 
     def consumers(self, obj: ObjectNode | ObjectKey) -> list[FunctionalUnit]:
         key = obj if isinstance(obj, tuple) else obj.key
-        return [self._units[k] for k in self._look().consumers.get(key, ())]
+        return [_unit_of(self._units[k]) for k in self._look().consumers.get(key, ())]
 
     def objects(self) -> list[ObjectNode]:
         """One representative per distinct object, in first-seen order."""
@@ -361,7 +404,7 @@ class UniversalIndex:
         objects: set = set()
         add = objects.add
         motions = set()
-        for u in self._units.values():
+        for u in self:
             for o in u.inputs:
                 add(o.key)
             for o in u.outputs:
@@ -372,7 +415,7 @@ class UniversalIndex:
 
     def stats(self) -> Stats:
         return Stats(
-            units=len(self._units),
+            units=len(self),
             objects=len(self._look().objects),
             motions=len(self.motions),
             labels=len(self.labels),

@@ -201,7 +201,8 @@ def _object_key(o: ObjectNode) -> ObjectKey:
     return k
 
 
-def _unit_key(u: FunctionalUnit) -> UnitKey:
+def unit_key(u: FunctionalUnit) -> UnitKey:
+    """``u.key`` (what the descriptor calls when the key is not worked out yet)."""
     # An object's cached key is read straight from its slot when it is there.
     outputs = u.outputs
     k = (
@@ -421,7 +422,7 @@ class FunctionalUnit(_FunctionalUnitSlots, Value):
         self._key = None
         self.__class__ = cls
 
-    key = _cached_key(_unit_key)
+    key = _cached_key(unit_key)
 
 
 
