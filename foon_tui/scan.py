@@ -21,9 +21,7 @@ return None, and the caller runs the full parser on all of it.
 
 from __future__ import annotations
 
-import re
-
-from .limits import MAX_ID_DIGITS
+from .limits import MAX_ID_DIGITS, is_ascii_digits
 from .model import FunctionalUnit, Motion, ObjectNode, Provenance, State, TimeSpan
 from .parse import (
     _MOTIONS,
@@ -31,17 +29,10 @@ from .parse import (
     ParseResult,
     _good_id,
     _Parser,
-    _split,
     clean_point,
     motion_label,
 )
 from .times import Reading
-
-# An object block as the fast path takes it: "O" or "O<digits>" then a tab field (or the
-# line's end), then "S" lines alike; ids as the full parser's _good_id takes them.
-_ID = f"[0-9]{{0,{MAX_ID_DIGITS}}}"
-_BLOCK = re.compile(f"O{_ID}(?:\t[^\n]*)?(?:\nS{_ID}(?:\t[^\n]*)?)*")
-
 
 
 class _Unusual(Exception):
@@ -199,17 +190,15 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
     or without a list) are built here directly: the parser's methods would give the same
     node, no diagnostic.
     """
-    text = "O" + piece
-    if not _BLOCK.fullmatch(text):  # an O line, then S lines, with ids the parser takes
-        raise _Unusual
-    lines = text.split("\n")
+    lines = ("O" + piece).split("\n")
     states = []
     if len(lines) > 1:
         cache = p._state_cache
         for raw in lines[1:]:
-            state = cache.get(raw)
+            state = cache.get(raw)  # a cached line read cleanly: an S line with a good id
             if state is None:
-                fields, ident = _split(raw)
+                fields = raw.split("\t")
+                ident = _ident(fields[0], "S")
                 state = _plain_state(fields, ident, raw)
                 if state is None:
                     state = p._make_state(0, raw, fields, ident)
@@ -218,7 +207,8 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
                 cache[raw] = state
             states.append(state)
     raw = lines[0]
-    fields, ident = _split(raw)
+    fields = raw.split("\t")
+    ident = _ident(fields[0], "O")
     n = len(fields)
     label = fields[1].strip() if n > 1 else ""
     if n == 2 and ident is None and label:
@@ -231,6 +221,17 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
             raise _Unusual
     _OBJECTS[piece] = node
     return node
+
+
+def _ident(head: str, kind: str) -> int | None:
+    """The id of a node line's head (``O``, ``O12``) as the parser's _good_id takes it;
+    another kind of line, or a bad id, is unusual."""
+    if head == kind:
+        return None
+    digits = head[1:]
+    if head[:1] != kind or len(digits) > MAX_ID_DIGITS or not is_ascii_digits(digits):
+        raise _Unusual
+    return int(digits)
 
 
 def _plain_motion(raw: str) -> Motion | None:

@@ -145,6 +145,9 @@ def test_an_unusual_unit_alone_goes_to_the_full_parser():
         "O0\tegg\t0\nMO0\tcrack\nO0\tegg\t0\n",  # bad motion id: FOON103
         "# Provenance: a.txt:3\n\nS\tx\n",  # comments read fast, then junk
         "O\tegg\nS\tin\t[]\nM\tcrack\n",  # empty list: FOON107
+        "O\tegg\nX1\twhole\nM\tcrack\n",  # a line of no kind, with digits: FOON101
+        "O\tegg\nS١\twhole\nM\tcrack\n",  # an id of non-ASCII digits: FOON103
+        "O12345678901234567890\tegg\t0\nM\tcrack\n",  # an id too long: FOON113
     ]:
         text = f"//\n{GOOD}//\n{bad}//\n{GOOD}//\n"
         fast = _check(text)
