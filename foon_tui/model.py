@@ -204,13 +204,18 @@ def _object_key(o: ObjectNode) -> ObjectKey:
 def unit_key(u: FunctionalUnit) -> UnitKey:
     """``u.key`` (what the descriptor calls when the key is not worked out yet)."""
     # An object's cached key is read straight from its slot when it is there.
+    inputs = [o._key or _object_key(o) for o in u.inputs]
+    inputs.sort()
     outputs = u.outputs
-    k = (
-        u.motion.label if u.motion else "",
-        tuple(sorted([o._key or _object_key(o) for o in u.inputs])),
-        (outputs[0]._key or _object_key(outputs[0]),) if len(outputs) == 1
-        else tuple(sorted([o._key or _object_key(o) for o in outputs])),
-    )
+    if len(outputs) == 1:
+        o = outputs[0]
+        outs: tuple = (o._key or _object_key(o),)
+    else:
+        keys = [o._key or _object_key(o) for o in outputs]
+        keys.sort()
+        outs = tuple(keys)
+    m = u.motion
+    k = (m.label if m is not None else "", tuple(inputs), outs)
     _set(u, "_key", k)
     return k
 
