@@ -84,6 +84,7 @@ def _scan(p: _Parser, text: str) -> None:
                 if not unusual.line:
                     raise
                 last = ln + piece.count("\n")  # the piece's last line, before its '//'
+                p._reset_unit()  # no unit open, as after a '//' (the fast path leaves its motion)
                 p.read(unusual.line, last)
                 p._close_unit(last)  # as the parser does at the '//' line
                 ln = last
@@ -161,7 +162,6 @@ def _between(p: _Parser, body: str, ln: int) -> int:
         del diags[kept:]
         p.diags = diags
         p.dialect = dialect
-        p._reset_unit()
         raise _Unusual(start) from None
     if kept:
         p.diags = diags

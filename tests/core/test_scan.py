@@ -148,7 +148,9 @@ def test_an_unusual_unit_alone_goes_to_the_full_parser():
         "O\tegg\nX1\twhole\nM\tcrack\n",  # a line of no kind, with digits: FOON101
         "O\tegg\nS١\twhole\nM\tcrack\n",  # an id of non-ASCII digits: FOON103
         "O12345678901234567890\tegg\t0\nM\tcrack\n",  # an id too long: FOON113
+        "junk\nO\tegg\nM\tcrack\n",  # junk before a unit: FOON101, then the unit
     ]:
+        parse.clear_caches()  # the fast unit before reads its motion line afresh
         text = f"//\n{GOOD}//\n{bad}//\n{GOOD}//\n"
         fast = _check(text)
         assert fast is not None and len(fast.subgraph.units) >= 2, bad
