@@ -136,13 +136,16 @@ def render_object(o: ObjectNode, dialect: Dialect, clean: bool = False,
 
 def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False,
                 states: dict[int, str] | None = None) -> list[str]:
+    # An object rendered before is read from its memo here, without a call.
     lines: list[str] = []
     for o in u.inputs:
-        lines += render_object(o, dialect, clean, states)
+        m = o._memo
+        lines += (m.get(dialect) if m else None) or render_object(o, dialect, clean, states)
     if u.motion is not None:
         lines.append(_line(u.motion, render_motion(u.motion, dialect), dialect, clean))
     for o in u.outputs:
-        lines += render_object(o, dialect, clean, states)
+        m = o._memo
+        lines += (m.get(dialect) if m else None) or render_object(o, dialect, clean, states)
     return lines
 
 
