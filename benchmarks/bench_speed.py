@@ -13,6 +13,11 @@ Targets: universal parse+index <= 30 ms; FOON-111 merge <= 75 ms; whole `foon se
 cold <= 4x and cache hit <= 2.5x baseline; whole `foon merge FOON.txt` <= 3.5x;
 20k -> 200k units, merge and search <= x11; 1M units: load <= 15 s cold, <= 5 s from
 the cache, peak memory <= 4 GB.
+
+The issue set the in-process targets in ms on a machine whose baseline was 29 ms; each
+in-process row also gives its figure as a multiple of this run's baseline, beside the
+target's own multiple (30 ms / 29 ms = 1.03x, 75 ms / 29 ms = 2.59x), for a machine of
+another speed.
 """
 
 from __future__ import annotations
@@ -79,6 +84,15 @@ def row(name: str, value: float, unit: str = "ms", extra: str = "") -> None:
     print(f"  {name:52s} {value:9.1f} {unit}  {extra}")
 
 
+ISSUE_BASELINE_MS = 29.0  # the baseline the issue's in-process targets were set against
+
+
+def scaled(value: float, base: float, target_ms: float) -> str:
+    """An in-process figure as a multiple of the baseline, beside the target's."""
+    return (f"{value / base:.2f}x baseline (target {target_ms:.0f} ms at a "
+            f"{ISSUE_BASELINE_MS:.0f} ms baseline: {target_ms / ISSUE_BASELINE_MS:.2f}x)")
+
+
 def main() -> int:
     ap = arguments(__doc__, runs=7)
     ap.add_argument("--million", action="store_true", help="add the 1M-unit run")
@@ -103,9 +117,9 @@ def main() -> int:
 
     print("in process (CPU ms, median)")
     raw = universal.read_bytes()
-    row("universal parse+index (target <= 30)",
-        in_process(lambda: UniversalIndex(parse.parse_bytes(raw, str(universal)).subgraph.units),
-                   args.runs))
+    ms = in_process(lambda: UniversalIndex(parse.parse_bytes(raw, str(universal)).subgraph.units),
+                    args.runs)
+    row("universal parse+index (target <= 30)", ms, "ms", scaled(ms, base, 30))
     row("universal parse+index, full parser (no fast path)",
         in_process(lambda: UniversalIndex(parse._Parser(raw.decode(), "u").run().subgraph.units),
                    args.runs))
@@ -116,7 +130,8 @@ def main() -> int:
             index, _, _ = load(files)
             write_text(merged_subgraph(index))
 
-        row("FOON-111 merge: parse, index, write (target <= 75)", in_process(merge111, args.runs))
+        ms = in_process(merge111, args.runs)
+        row("FOON-111 merge: parse, index, write (target <= 75)", ms, "ms", scaled(ms, base, 75))
 
     print("whole processes (CPU, median)")
     goal = f"{universal.parent / 'goal_nodes.json'}#0"
