@@ -21,7 +21,6 @@ return None, and the caller runs the full parser on all of it.
 
 from __future__ import annotations
 
-from .limits import MAX_ID_DIGITS, is_ascii_digits
 from .model import FunctionalUnit, Motion, ObjectNode, Provenance, State, TimeSpan
 from .parse import (
     _MOTIONS,
@@ -41,11 +40,6 @@ class _Unusual(Exception):
 
     def __init__(self, line: int = 0) -> None:
         self.line = line
-
-
-def _node_head(line: str, kind: str) -> bool:
-    head = line.split("\t", 1)[0]
-    return head[:1] == kind and _good_id(head)
 
 
 def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | None:
@@ -136,8 +130,7 @@ def _between(p: _Parser, body: str, ln: int) -> int:
             # reading, and such a line has two colons).
             motion = _MOTIONS.get(motion_raw) if motion_raw.count(":") < 2 else None
             if motion is None:
-                if not _node_head(motion_raw, "M"):
-                    raise _Unusual
+                _ident(motion_raw.split("\t", 1)[0], "M")  # an M line with a good id
                 motion = _plain_motion(motion_raw)
             if motion is None:
                 p.motion = None
@@ -224,14 +217,13 @@ def _read_block(p: _Parser, piece: str) -> ObjectNode:
 
 
 def _ident(head: str, kind: str) -> int | None:
-    """The id of a node line's head (``O``, ``O12``) as the parser's _good_id takes it;
-    another kind of line, or a bad id, is unusual."""
+    """The id of a node line's head (``O``, ``O12``), which the parser takes
+    (:func:`~foon_tui.parse._good_id`); another kind of line, or a bad id, is unusual."""
     if head == kind:
         return None
-    digits = head[1:]
-    if head[:1] != kind or len(digits) > MAX_ID_DIGITS or not is_ascii_digits(digits):
+    if head[:1] != kind or not _good_id(head):
         raise _Unusual
-    return int(digits)
+    return int(head[1:])
 
 
 def _plain_motion(raw: str) -> Motion | None:
