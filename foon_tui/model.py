@@ -261,7 +261,6 @@ class State(_StateSlots, Value):
     key = _cached_key(_state_key)
 
 
-
 def state_text(s: State) -> str:
     """A state as a person reads it: ``chopped``, ``in [bowl]``, ``contains {a,b}``."""
     if s.related is not None:
@@ -316,7 +315,6 @@ class ObjectNode(_ObjectNodeSlots, Value):
             if s.label == "in" and s.related and len(s.related) == 1:
                 return s.related[0]
         return None
-
 
 
 @_value_class
@@ -428,7 +426,6 @@ class FunctionalUnit(_FunctionalUnitSlots, Value):
         self.__class__ = cls
 
     key = _cached_key(unit_key)
-
 
 
 @_value_class
