@@ -149,12 +149,24 @@ def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False,
     return lines
 
 
-def provenance_lines(u: FunctionalUnit) -> list[str]:
+def provenance_lines(u: FunctionalUnit, fields: dict[str, str] | None = None) -> list[str]:
+    """A unit's ``# Provenance:`` lines; ``fields`` keeps each file name and source
+    escaped once (most units of a file share them)."""
+    if fields is None:
+        fields = {}
     out = []
     for p in u.provenance:
-        text = f"# Provenance:\t{escape_field(p.file or '')}:{p.line or 0}"
-        if p.source:
-            text += f"\t{escape_field(p.source)}"
+        file = p.file or ""
+        escaped = fields.get(file)
+        if escaped is None:
+            escaped = fields[file] = escape_field(file)
+        text = f"# Provenance:\t{escaped}:{p.line or 0}"
+        source = p.source
+        if source:
+            escaped = fields.get(source)
+            if escaped is None:
+                escaped = fields[source] = escape_field(source)
+            text += f"\t{escaped}"
         out.append(text)
     return out
 
@@ -170,13 +182,15 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     d = dialect or sub.dialect
     layout = sub.layout if sub.layout is not None else canonical_layout(sub)
     out: list[str] = []
-    units, with_provenance = sub.units, sub.provenance_comments
+    units = sub.units
     states: dict[int, str] = {}  # each state's line (see render_object): sub keeps them
+    # Each provenance field escaped (see provenance_lines); None: no provenance lines.
+    fields: dict[str, str] | None = {} if sub.provenance_comments else None
     h_i = u_i = 0
     for tok in layout:
         if tok == "U":
             if u_i < len(units):
-                _write_unit(out, units[u_i], d, clean, with_provenance, states)
+                _write_unit(out, units[u_i], d, clean, states, fields)
                 u_i += 1
         elif tok == "#":
             if h_i < len(sub.headers):
@@ -190,7 +204,7 @@ def write_lines(sub: Subgraph, dialect: Dialect | None = None) -> list[str]:
     for u in sub.units[u_i:]:
         if not out or out[-1].strip() != "//":
             out.append("//")
-        _write_unit(out, u, d, clean, with_provenance, states)
+        _write_unit(out, u, d, clean, states, fields)
         out.append("//")
     return out
 
@@ -205,9 +219,9 @@ def _after_headers(layout: tuple[str, ...]) -> int:
 
 
 def _write_unit(out: list[str], u: FunctionalUnit, dialect: Dialect, clean: bool,
-                with_provenance: bool, states: dict[int, str]) -> None:
-    if with_provenance:
-        out += provenance_lines(u)
+                states: dict[int, str], fields: dict[str, str] | None) -> None:
+    if fields is not None:
+        out += provenance_lines(u, fields)
     out += render_unit(u, dialect, clean, states)
 
 
