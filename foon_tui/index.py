@@ -195,8 +195,7 @@ class UniversalIndex:
                 have = setdefault(key, u)
                 if len(stored) != before:  # a new unit
                     if len(u.provenance) > 1:
-                        stored[key] = _Copies(u, u.provenance)
-                        self._wrapped += 1
+                        self._wrap(key, u)
                     continue
                 known = _copies(have)
                 copies = [p for p in u.provenance if p not in known]
@@ -223,8 +222,7 @@ class UniversalIndex:
             return AddResult(False, _unit_of(have), prov)
         self.version += 1
         if len(unit.provenance) > 1:
-            self._units[key] = _Copies(unit, unit.provenance)
-            self._wrapped += 1
+            self._wrap(key, unit)
         else:
             self._units[key] = unit
         for p in unit.provenance:
@@ -284,11 +282,13 @@ class UniversalIndex:
         """The ordered set of a stored unit's copies, to change: the unit is wrapped first
         if it was stored as it is."""
         v = self._units[key]
-        if type(v) is _Copies:
-            return v.copies
-        wrapped = self._units[key] = _Copies(v, v.provenance)
+        return v.copies if type(v) is _Copies else self._wrap(key, v).copies
+
+    def _wrap(self, key: UnitKey, unit: FunctionalUnit) -> _Copies:
+        """Store ``unit`` with its copies as a set of their own (see __init__)."""
+        wrapped = self._units[key] = _Copies(unit, unit.provenance)
         self._wrapped += 1
-        return wrapped.copies
+        return wrapped
 
     def _drop_if_gone(self, key: UnitKey, prov: dict[Provenance, None]) -> None:
         if not prov:

@@ -134,8 +134,8 @@ def render_object(o: ObjectNode, dialect: Dialect, clean: bool = False,
     return cached
 
 
-def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False,
-                states: dict[int, str] | None = None) -> list[str]:
+def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool,
+                states: dict[int, str]) -> list[str]:
     # An object rendered before is read from its memo here, without a call.
     lines: list[str] = []
     for o in u.inputs:
@@ -149,11 +149,9 @@ def render_unit(u: FunctionalUnit, dialect: Dialect, clean: bool = False,
     return lines
 
 
-def provenance_lines(u: FunctionalUnit, fields: dict[str, str] | None = None) -> list[str]:
+def provenance_lines(u: FunctionalUnit, fields: dict[str, str]) -> list[str]:
     """A unit's ``# Provenance:`` lines; ``fields`` keeps each file name and source
     escaped once (most units of a file share them)."""
-    if fields is None:
-        fields = {}
     out = []
     for p in u.provenance:
         file = p.file or ""
