@@ -306,7 +306,9 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
     with paused_gc():
         from .scan import scan  # the fast path for plain files; None hands over to the parser
 
-        return scan(text, path, reading) or _Parser(text, path, reading).run()
+        result = scan(text, path, reading) or _Parser(text, path, reading).run()
+    _trim_caches()  # a large file's lines go now, not at the next parse: what comes next
+    return result   # (index, search) reuses their memory instead of asking for more
 
 
 def newline_of(text: str) -> str:
