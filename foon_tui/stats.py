@@ -222,7 +222,7 @@ def dead_ends(index: UniversalIndex, kitchens: Iterable[KitchenItem], top: int) 
     for ins in p.unit_in:
         needed.update(set(ins))
     dead = [(o, n) for o, n in needed.items()
-            if not p.producers[o] and p.views[o].identity not in held]
+            if not p.producers[o] and p.identities[o] not in held]
     dead.sort(key=lambda on: (-on[1], on[0]))
     return {"count": len(dead),
             "objects": [{"object": Obj.of_view(p.views[o]).describe(), "units": n}

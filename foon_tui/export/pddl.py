@@ -241,8 +241,8 @@ def _availability(p: PreparedFoon, chosen: list[int], queued, kitchen: frozenset
     used: dict[Identity, None] = {}
     actions: list[str] = []
     for u in chosen:
-        ins = [p.views[o].identity for o in dict.fromkeys(queued[u])]
-        outs = [p.views[o].identity for o in p.unit_makes[u]]
+        ins = [p.identities[o] for o in dict.fromkeys(queued[u])]
+        outs = [p.identities[o] for o in p.unit_makes[u]]
         for i in (*ins, *outs):
             used.setdefault(i, None)
         actions += _action(p, u, [f"(available {encode_name(i)})" for i in ins],
@@ -299,8 +299,8 @@ def _objects(p: PreparedFoon, chosen: list[int], queued, kitchen: frozenset[Iden
 
     actions: list[str] = []
     for u in chosen:
-        ins = [f for o in dict.fromkeys(queued[u]) for f in note(p.views[o].identity)]
-        outs = [f for o in p.unit_out[u] for f in note(p.views[o].identity)]
+        ins = [f for o in dict.fromkeys(queued[u]) for f in note(p.identities[o])]
+        outs = [f for o in p.unit_out[u] for f in note(p.identities[o])]
         add = list(dict.fromkeys(a for _, a in outs))
         changed = {s for s, _ in outs}
         dels = [f"(not {a})" for s, a in dict.fromkeys(ins) if s in changed and a not in add]

@@ -147,7 +147,7 @@ def depth_bounds(p: PreparedFoon, kitchen: frozenset[int],
     have a depth, and then its outputs get one more than the deepest of them. O(units).
     """
     n_units = len(p.units)
-    bound = [INF] * len(p.views)
+    bound = [INF] * len(p.identities)
     for o in kitchen:
         bound[o] = 0
     ins_of = queued
@@ -279,7 +279,7 @@ def ids(p: PreparedFoon, goal: int, kitchen: frozenset[int], queued: Queued,
         return RawTree([], True, 0, 0)
     search = _IDS(p, kitchen, queued, bounds)
     limit = 1
-    cap = len(p.views) + 1  # a derivation never repeats an object along a chain
+    cap = len(p.identities) + 1  # a derivation never repeats an object along a chain
     old_limit = sys.getrecursionlimit()  # solve() recurses once per unit of depth
     try:
         while limit <= cap:

@@ -43,7 +43,7 @@ def _candidates(p: PreparedFoon, numbers: list[int]) -> list[str]:
     ranked = sorted(numbers, key=lambda o: (not p.producers[o], o))  # made ones first
     lines = []
     for o in ranked[:SHOWN]:
-        ident = p.views[o].identity
+        ident = p.identities[o]
         made = len(p.producers[o])
         note = f"made by {made} unit{'s' * (made != 1)}" if made else "never made, only used"
         lines.append(f"  {Obj.of_view(p.views[o]).describe()}  [{note}]\n"
@@ -77,7 +77,7 @@ def resolve(p: PreparedFoon, label: str, states: list[str] | None = None,
         raise GoalError(f"goal '{shorten(label, 80)}' is in no unit of the FOON{hint}")
     if not exact:
         if len(numbers) == 1:
-            return p.views[numbers[0]].identity
+            return p.identities[numbers[0]]
         head = (f"goal '{label}' is ambiguous: {len(numbers)} objects have this label. "
                 "Pick one by adding its --state/--ingredient/--container flags:")
         raise GoalError("\n".join([head, *_candidates(p, numbers)]))

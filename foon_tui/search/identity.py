@@ -72,27 +72,33 @@ _NO_STATES: frozenset[str] = frozenset()
 def view_of(obj: ObjectNode, memo: dict | None = None) -> View:
     """Map an object node of either dialect to its search view (see the module docstring).
 
-    ``memo`` keeps what each set of states gives, for many objects in a row: states are
-    shared values (one per line read), so most objects share theirs with others.
+    ``memo`` keeps what each set of states gives, for many objects in a row (see
+    :func:`states_part`).
     """
     states = obj.states
-    if memo is None:
-        part = _of_states(states)
-    else:
-        # Keyed by the states' ids: the entry holds the states, so no id is reused.
-        key = tuple(map(id, states))
-        hit = memo.get(key)
-        if hit is None:
-            hit = memo[key] = (states, _of_states(states))
-        part = hit[1]
-    plain, as_set, written, ingredients, container = part
-    return _new(View, (_new(Identity, (obj.label, as_set, ingredients, container)), plain,
-                       written))
+    as_set, ingredients, container, shown = (
+        _of_states(states) if memo is None else states_part(states, memo))
+    return _new(View, (_new(Identity, (obj.label, as_set, ingredients, container)), *shown))
+
+
+def states_part(states: tuple[State, ...], memo: dict) -> tuple:
+    """What ``states`` give an identity (the states as a set, the ingredients sorted, the
+    container) and a view (``shown``: the states and the ingredients in the order
+    written), kept in ``memo``.
+
+    States are shared values (one per line read), so most objects share theirs with
+    others; the memo is keyed by their ids, and each entry holds the states, so no id is
+    reused while it lasts.
+    """
+    key = tuple(map(id, states))
+    hit = memo.get(key)
+    if hit is None:
+        hit = memo[key] = (states, _of_states(states))
+    return hit[1]
 
 
 def _of_states(states: tuple[State, ...]) -> tuple:
-    """What states give a view: plain states in order and as a set, ingredients as written
-    and sorted, and the container."""
+    """:func:`states_part` without the memo."""
     plain: list[str] = []
     ingredients: list[str] = []
     places = []  # one-object relations that may give the container, in order written
@@ -123,8 +129,9 @@ def _of_states(states: tuple[State, ...]) -> tuple:
                 plain.append(f"{label} [{x}]")
     kept = tuple(dict.fromkeys(plain)) if len(plain) > 1 else tuple(plain)
     written = tuple(ingredients)
-    return (kept, frozenset(kept) if kept else _NO_STATES, written,
-            written if len(written) < 2 else tuple(sorted(written)), container)
+    return (frozenset(kept) if kept else _NO_STATES,
+            written if len(written) < 2 else tuple(sorted(written)), container,
+            (kept, written))
 
 
 def identity_of(obj: ObjectNode) -> Identity:

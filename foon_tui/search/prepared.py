@@ -23,13 +23,16 @@ from typing import TYPE_CHECKING
 
 from ..errors import paused_gc
 from ..shapes import all_below, all_of, rows_below
-from .identity import Identity, View, has_identity_beyond_label, item_identity, view_of
+from .identity import Identity, View, has_identity_beyond_label, item_identity, states_part
 
 if TYPE_CHECKING:  # the index is imported when one is used: a parse cache hit needs none
     from ..index import UniversalIndex
     from ..model import FunctionalUnit, KitchenItem, ObjectNode, Provenance
 
 INF = 1 << 30  # "cannot be made" in depth bounds
+# tuple.__new__ makes the named tuples without their Python-level __new__ (in C: at a
+# million objects every pass counts).
+_new = tuple.__new__
 
 # index -> (its version, a PreparedFoon built or read for it), taken by the next
 # PreparedFoon(index): see PreparedFoon.from_data and keep_for.
@@ -54,8 +57,9 @@ class Kitchen:
         return len(self.identities)
 
 
-def _views_from(columns: dict) -> tuple[list[View], dict[Identity, int]]:
-    """The objects' views and their numbers, from the entry's columns (emptied as read)."""
+def _objects_from(columns: dict) -> tuple[list[Identity], list[tuple], dict[Identity, int]]:
+    """The objects' identities, what their views show, and their numbers, from the entry's
+    columns (emptied as read)."""
     labels, states, ingredients, containers = (
         all_of(columns.pop(name), *kinds) for name, kinds in (
             ("label", (str,)), ("states", (list,)), ("ingredients", (list,)),
@@ -64,21 +68,17 @@ def _views_from(columns: dict) -> tuple[list[View], dict[Identity, int]]:
         raise ValueError("columns of different lengths")
     for lists in (states, ingredients):
         all_of(chain.from_iterable(lists), str)
-    # In C where it can be (at a million units every pass counts): tuple.__new__ makes
-    # the named tuples without their Python-level __new__.
-    make = tuple.__new__
     states = list(map(tuple, states))
     ingredients = list(map(tuple, ingredients))
     # Objects share a few state sets: one frozenset each (hashed once, not per object).
     sets: dict[tuple[str, ...], frozenset[str]] = {}
-    identities = list(map(make, repeat(Identity), zip(
+    identities = list(map(_new, repeat(Identity), zip(
         labels, [sets.get(st) or sets.setdefault(st, frozenset(st)) for st in states],
         map(tuple, map(sorted, ingredients)), containers)))
-    views = list(map(make, repeat(View), zip(identities, states, ingredients)))
-    ids = dict(zip(identities, range(len(views))))
-    if len(ids) != len(views):
+    ids = dict(zip(identities, range(len(identities))))
+    if len(ids) != len(identities):
         raise ValueError("two objects with one identity")
-    return views, ids
+    return identities, list(zip(states, ingredients)), ids
 
 
 def _bundles_from(bundles: list) -> list[tuple]:
@@ -91,16 +91,43 @@ def _bundles_from(bundles: list) -> list[tuple]:
     return [tuple(map(tuple, b)) if b else () for b in bundles]
 
 
-def _bundles(ins: tuple[int, ...], views: list[View]) -> tuple[tuple[int, str], ...]:
+class Views(Sequence):
+    """Each object's :class:`View`, by number, made when asked for: a search needs only
+    the identities, and a million objects' views cost seconds to make and keep."""
+
+    __slots__ = ("_identities", "_shown")
+
+    def __init__(self, identities: list[Identity], shown: list[tuple]) -> None:
+        self._identities, self._shown = identities, shown
+
+    def __len__(self) -> int:
+        return len(self._identities)
+
+    def __getitem__(self, n):
+        if isinstance(n, slice):
+            return [self[k] for k in range(*n.indices(len(self)))]
+        return _new(View, (self._identities[n], *self._shown[n]))
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Views):
+            return self._identities == other._identities and self._shown == other._shown
+        if isinstance(other, list):
+            return list(self) == other
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]  # like the list it stands for
+
+
+def _bundles(ins: tuple[int, ...], identities: list[Identity]) -> tuple[tuple[int, str], ...]:
     """(position, label) of each input that holds one ingredient X beside another input X
     in [that label]."""
     bundles = []
     for k, o in enumerate(ins):
-        ident = views[o].identity
+        ident = identities[o]
         if len(ident.ingredients) == 1:
             x = ident.ingredients[0]
             for m, other in enumerate(ins):
-                oi = views[other].identity
+                oi = identities[other]
                 if m != k and oi.label == x and oi.container == ident.label:
                     bundles.append((k, ident.label))
                     break
@@ -124,16 +151,22 @@ class PreparedFoon:
         else:
             self._append(list(source))
 
+    @property
+    def views(self) -> Views:
+        """Object number -> its :class:`View`: its identity and, for display, its states
+        and ingredients in the order written (of the first node seen with it)."""
+        return Views(self.identities, self._shown)
+
     # --- kept between runs (the parse cache, as JSON) ---------------------------
     def to_data(self) -> dict:
         """What building found, as JSON-able data (see :meth:`from_data`)."""
         motions: dict[str, int] = {}
         return {
             "views": {  # column by column: no row lists to make and take apart
-                "label": [v.identity.label for v in self.views],
-                "states": [v.states for v in self.views],
-                "ingredients": [v.ingredients for v in self.views],
-                "container": [v.identity.container for v in self.views],
+                "label": [i.label for i in self.identities],
+                "states": [shown[0] for shown in self._shown],
+                "ingredients": [shown[1] for shown in self._shown],
+                "container": [i.container for i in self.identities],
             },
             "producers": self.producers,
             "unit_in": self.unit_in,
@@ -163,8 +196,8 @@ class PreparedFoon:
         p._index_version = None
         p.version = 0
         p._reset()
-        p.views, p.ids = _views_from(data.pop("views"))  # each part goes once read
-        n_views = len(p.views)
+        p.identities, p._shown, p.ids = _objects_from(data.pop("views"))  # each part goes once
+        n_views = len(p.identities)
         p._by_label = None  # made on first use: a goal given as JSON needs none
         n_units = len(units)
         p.producers = rows_below(data.pop("producers"), n_units, list)
@@ -189,9 +222,9 @@ class PreparedFoon:
         _SAVED[index] = (index.version, self)
 
     def _adopt(self, other: PreparedFoon) -> None:
-        for name in ("ids", "views", "producers", "_by_label", "units", "unit_in", "unit_out",
-                     "unit_makes", "motion", "weight", "bundles", "_node_memo", "_states_memo",
-                     "_object_facts"):
+        for name in ("ids", "identities", "_shown", "producers", "_by_label", "units",
+                     "unit_in", "unit_out", "unit_makes", "motion", "weight", "bundles",
+                     "_node_memo", "_states_memo", "_object_facts"):
             setattr(self, name, getattr(other, name))
         self.version += 1
 
@@ -214,10 +247,10 @@ class PreparedFoon:
         """Label -> numbers of the objects with it, in number order."""
         if self._by_label is None:
             by_label: dict[str, list[int]] = {}
-            for n, view in enumerate(self.views):
-                hit = by_label.get(view.identity.label)
+            for n, ident in enumerate(self.identities):
+                hit = by_label.get(ident.label)
                 if hit is None:
-                    by_label[view.identity.label] = [n]
+                    by_label[ident.label] = [n]
                 else:
                     hit.append(n)
             self._by_label = by_label
@@ -233,7 +266,9 @@ class PreparedFoon:
     # --- building -------------------------------------------------------------
     def _reset(self) -> None:
         self.ids: dict[Identity, int] = {}  # identity -> object number
-        self.views: list[View] = []  # first view seen, for display
+        self.identities: list[Identity] = []  # object number -> identity
+        # Object number -> what its view shows (the first node seen with the identity).
+        self._shown: list[tuple[tuple[str, ...], tuple[str, ...]]] = []
         self.producers: list[list[int]] = []  # object -> units making it, universal order
         self._by_label: dict[str, list[int]] | None = None  # see by_label: made on first use
         self.units: list[FunctionalUnit] = []
@@ -247,7 +282,7 @@ class PreparedFoon:
         self.bundles: list[tuple[tuple[int, str], ...]] = []
         # id(node) -> its object number; self.units hold the nodes, so no id is reused.
         self._node_memo: dict[int, int] = {}
-        self._states_memo: dict = {}  # see view_of
+        self._states_memo: dict = {}  # see states_part
         self._object_facts: tuple[list[int], list[bool], list[bool]] = ([], [], [])
         self._sources: Callable[[int], Provenance | None] | None = None  # see from_data
         self._caches: dict = {}
@@ -256,15 +291,17 @@ class PreparedFoon:
 
     def _object(self, o: ObjectNode) -> int:
         """The number of a node not in the memo yet (its unit is kept already)."""
-        view = view_of(o, self._states_memo)
-        new = len(self.views)
-        n = self.ids.setdefault(view.identity, new)  # an identity is hashed once
+        as_set, ingredients, container, shown = states_part(o.states, self._states_memo)
+        ident = _new(Identity, (o.label, as_set, ingredients, container))
+        new = len(self.identities)
+        n = self.ids.setdefault(ident, new)  # an identity is hashed once
         if n == new:
-            self.views.append(view)
-            self._note(view.identity)
+            self.identities.append(ident)
+            self._shown.append(shown)
+            self._note(ident)
             self.producers.append([])
             by_label = self._by_label
-            if by_label is not None:  # else made from the views on first use, this one too
+            if by_label is not None:  # else made on first use, this one too
                 same = by_label.get(o.label)
                 if same is None:
                     by_label[o.label] = [n]
@@ -285,8 +322,8 @@ class PreparedFoon:
 
     def _facts(self) -> tuple[list[int], list[bool], list[bool]]:
         """:meth:`_note`'s lists, for every object (those read back are noted now)."""
-        for view in self.views[len(self._object_facts[0]):]:
-            self._note(view.identity)
+        for ident in self.identities[len(self._object_facts[0]):]:
+            self._note(ident)
         return self._object_facts
 
     def _append(self, units: Iterable[FunctionalUnit]) -> int:
@@ -297,7 +334,7 @@ class PreparedFoon:
     def _append_units(self, units: Iterable[FunctionalUnit]) -> int:
         memo_get = self._node_memo.get
         obj = self._object
-        views, producers = self.views, self.producers
+        identities, producers = self.identities, self.producers
         unit_in, unit_out, unit_makes = self.unit_in, self.unit_out, self.unit_makes
         motion, weights, all_bundles = self.motion, self.weight, self.bundles
         keep = self.units.append
@@ -309,7 +346,7 @@ class PreparedFoon:
             outs = tuple([n if (n := memo_get(id(o))) is not None else obj(o)
                           for o in u.outputs])
             weights.append(sum(map(weight_of.__getitem__, ins)))
-            all_bundles.append(_bundles(ins, views) if any(map(single_of.__getitem__, ins))
+            all_bundles.append(_bundles(ins, identities) if any(map(single_of.__getitem__, ins))
                                else ())
             if len(outs) == 1:
                 makes = outs if made_of[outs[0]] else ()

@@ -46,8 +46,8 @@ def shopping_list(p: PreparedFoon, goal: int, kitchen: Kitchen, utensils: frozen
         return Shopping([], [], True, 0.0, 0.0, 1, 0)
     queued = p.queued(utensils)
     sub = backward(p, goal, k, queued, None)
-    items = [o for o in sub.objects if not finished_dish(p.views[o].identity,
-                                                         p.views[goal].identity)]
+    items = [o for o in sub.objects if not finished_dish(p.identities[o],
+                                                         p.identities[goal])]
     scale = len(sub.units) + 1
     prog = TreeProgram(p, goal, k, queued, sub, lambda u: 1.0, items, float(scale),
                        solver=solver, abs_gap=0.999)
