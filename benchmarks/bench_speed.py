@@ -193,7 +193,8 @@ def main() -> int:
         foon = write(1_000_000, tmp / "s1m")
         argv = [py, "-m", "foon_tui", "search", "--foon", str(foon), "--goal-json",
                 str(foon.parent / "goal.json"), "--format", "json"]
-        # As the CLI runs a command: the cyclic GC off, and a flushed early exit instead of
+        # As the CLI runs a command: the cyclic GC off, and a flushed early exit that takes
+        # what was loaded with it (held to the end, as keep_until_exit does), instead of
         # tearing a million objects down. "search" loads what `foon search` loads: the
         # search's prepared form (on a cache hit, the units are read only when asked for);
         # "parse" also reads back every unit, node and layout line (the library's
@@ -201,7 +202,8 @@ def main() -> int:
         load_code = ("import gc, os, sys; gc.disable(); from foon_tui import cache; "
                      "from foon_tui.search.prepared import PreparedFoon; "
                      "use = sys.argv[2] == '1'; "
-                     "cache.load_search([sys.argv[1]], use_cache=use) if sys.argv[3] == 'search' "
+                     "kept = cache.load_search([sys.argv[1]], use_cache=use) "
+                     "if sys.argv[3] == 'search' "
                      "else PreparedFoon(cache.load_cached([sys.argv[1]], use_cache=use)[0]); "
                      "sys.stdout.flush(); os._exit(0)")
         cpu, wall, rss = child([py, "-c", load_code, str(foon), "0", "search"], env)

@@ -117,14 +117,30 @@ def _gc_for(command: str):
     return contextlib.nullcontext() if command in KEEP_GC else paused_gc()
 
 
+# What commands loaded, kept for the early exit (see run); None when main() is called as
+# a library (tests), where it goes as usual when the command returns.
+_kept: list | None = None
+
+
+def keep_until_exit(*values: object) -> None:
+    """Let the program's early exit take ``values`` (a loaded FOON) with it: freeing a
+    million objects one by one when the command returns costs seconds."""
+    if _kept is not None:
+        _kept.extend(values)
+
+
 def run() -> None:
     """The ``foon`` program: :func:`main`, then a flushed early exit.
 
     Tearing down what a command built (a universal FOON is a million objects) costs as
-    much as a search; a finished command flushes its output and leaves at once. The TUI
-    exits the ordinary way, so its libraries clean up.
+    much as a search; a finished command flushes its output and leaves at once, with
+    what it loaded (:func:`keep_until_exit`). The TUI exits the ordinary way, so its
+    libraries clean up.
     """
+    global _kept
     argv = sys.argv[1:]
+    if not any(a in KEEP_GC for a in argv):
+        _kept = []
     code = main(argv)
     if any(a in KEEP_GC for a in argv):
         sys.exit(code)

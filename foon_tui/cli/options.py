@@ -125,8 +125,10 @@ def load_foons(paths, doing: str, flag: str = ""):
     path is missing or holds no FOON file, and warns of files with errors (``doing`` says
     what goes on with what could be read)."""
     from ..files import load
+    from .dispatch import keep_until_exit
 
     index, results, missing = load(paths)
+    keep_until_exit(index, results)
     check_loaded(paths, results, missing, doing, flag)
     return index, results
 
@@ -155,8 +157,10 @@ def load_inputs(args: argparse.Namespace):
     from ..cache import load_search
     from ..search.inputs import MissingTable, load_tables, resolve_tables
     from ..tables import TableError
+    from .dispatch import keep_until_exit
 
     prepared, files, missing = load_search(args.foon, use_cache=not args.no_cache)
+    keep_until_exit(prepared)
     check_loaded(args.foon, files, missing, "searching", " (--foon)")
     try:
         tables = load_tables(resolve_tables(args.foon, args.kitchen, args.utensils,

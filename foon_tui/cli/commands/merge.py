@@ -56,8 +56,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ...atomic import write_atomic
     from ...merge import merge_paths, merged_subgraph
+    from ..dispatch import keep_until_exit
 
     result = merge_paths(args.paths, skip_invalid=args.skip_invalid)
+    keep_until_exit(result)
     if result.missing:
         for path in result.missing:
             print(f"{path}: no such file or folder", file=sys.stderr)
@@ -86,6 +88,7 @@ def run(args: argparse.Namespace) -> int:
               file=sys.stderr)
     dialect = "indexed" if args.format == "indexed" else "unindexed"
     sub = merged_subgraph(result.index, dialect)
+    keep_until_exit(sub)
     if args.format == "json":
         from ...jsonform import to_json
 
