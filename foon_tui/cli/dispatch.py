@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import errno
+import gc
 import importlib
 import os
 import sys
@@ -141,6 +142,9 @@ def run() -> None:
     argv = sys.argv[1:]
     if not any(a in KEEP_GC for a in argv):
         _kept = []
+        # And no collection before the exit either: the first one after the command would
+        # walk everything it loaded, all of it still young (made while collection was off).
+        gc.disable()
     code = main(argv)
     if any(a in KEEP_GC for a in argv):
         sys.exit(code)

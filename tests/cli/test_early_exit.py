@@ -35,10 +35,22 @@ def _argv(foon_dir) -> list[str]:
     return ["search", "--foon", str(foon_dir / "universal.txt"), *SOUP_GOAL, "--no-cache"]
 
 
-def test_the_early_exit_takes_what_the_command_loaded(foon_dir, loaded, monkeypatch, capsys):
+@pytest.fixture
+def gc_back():
+    """run() turns the collector off for good (the process is leaving): on again after."""
+    was = gc.isenabled()
+    yield
+    if was:
+        gc.enable()
+
+
+def test_the_early_exit_takes_what_the_command_loaded(foon_dir, loaded, monkeypatch, capsys,
+                                                      gc_back):
     alive_at_exit = []
+    collecting = []
 
     def exit_now(code: int):
+        collecting.append(gc.isenabled())
         gc.collect()
         alive_at_exit.append([ref() is not None for ref in loaded])
         raise SystemExit(code)
@@ -50,6 +62,8 @@ def test_the_early_exit_takes_what_the_command_loaded(foon_dir, loaded, monkeypa
         dispatch.run()
     assert exited.value.code == 0 and "1. turn on" in capsys.readouterr().out
     assert alive_at_exit == [[True]]  # still held when the process leaves
+    # No collection since the command: the first would walk all it loaded (still young).
+    assert collecting == [False]
 
 
 def test_main_as_a_library_frees_what_the_command_loaded(foon_dir, loaded, capsys):
