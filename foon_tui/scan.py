@@ -62,9 +62,11 @@ def scan(text: str, path: str, reading: Reading | None = None) -> ParseResult | 
 def _scan(p: _Parser, text: str) -> None:
     # Every line is "\n" + its text here, so "\n//" starts each '//' line: the pieces
     # between them are "" (two '//' in a row, or one first) or "\n" + the lines between.
-    # The text ends in "\n//\n", so the last piece is the empty rest after the last '//'.
-    pieces = ("\n" + text[:-1]).split("\n//")
-    if pieces[-1]:
+    # The first line has its "\n" put before it alone (not a copy of the whole text).
+    # The text ends in "\n//\n", so the last piece is the "\n" after the last '//'.
+    pieces = text.split("\n//")
+    pieces[:1] = ("\n" + pieces[0]).split("\n//")
+    if pieces[-1] != "\n":
         raise _Unusual
     ln = 0  # 0-based index of the line being read
     layout = p.layout
