@@ -162,7 +162,9 @@ def load_search(paths: Iterable[str | Path], *, use_cache: bool = True,
         from .files import load
 
         index, results, missing = load(paths)
-        return PreparedFoon(index), [FileSummary.of(r) for r in results], missing
+        files = [FileSummary.of(r) for r in results]
+        del results  # each file's text and layout go before the prepared form is built
+        return PreparedFoon(index), files, missing
     path, key, files, blobs, missing = found
     hit = _open_entry(path, key, files, with_parse=False)
     if hit is not None:
