@@ -64,14 +64,17 @@ _MOTIONS: dict[object, Motion] = {}
 _POINTS: dict[object, TimePoint] = {}  # a time field's text (and reading, for a:b:c)
 _CACHES = (_STATES, _OBJECTS, _MOTIONS, _POINTS)
 _CACHE_LIMIT = 200_000
+# Past this, a file's own lines are dropped as soon as it is read (near a million units:
+# freeing them costs less than the fresh memory the search would take instead).
+_TRIM_AFTER_PARSE = 500_000
 
 # What an empty label reads as (after its FOON102), so the unit still has a node.
 MISSING_LABEL = "?"
 
 
-def _trim_caches() -> None:
+def _trim_caches(limit: int = _CACHE_LIMIT) -> None:
     for cache in _CACHES:
-        if len(cache) > _CACHE_LIMIT:
+        if len(cache) > limit:
             cache.clear()
 
 
@@ -307,8 +310,10 @@ def parse_text(text: str, path: str = "<string>", reading: Reading | None = None
         from .scan import scan  # the fast path for plain files; None hands over to the parser
 
         result = scan(text, path, reading) or _Parser(text, path, reading).run()
-    _trim_caches()  # a large file's lines go now, not at the next parse: what comes next
-    return result   # (index, search) reuses their memory instead of asking for more
+    # A very large file's lines go now, not at the next parse: what comes next (the index,
+    # the search) reuses their memory instead of asking the system for more.
+    _trim_caches(_TRIM_AFTER_PARSE)
+    return result
 
 
 def newline_of(text: str) -> str:

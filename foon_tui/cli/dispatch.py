@@ -140,14 +140,13 @@ def run() -> None:
     """
     global _kept
     argv = sys.argv[1:]
-    if not any(a in KEEP_GC for a in argv):
-        _kept = []
-        # And no collection before the exit either: the first one after the command would
-        # walk everything it loaded, all of it still young (made while collection was off).
-        gc.disable()
-    code = main(argv)
     if any(a in KEEP_GC for a in argv):
-        sys.exit(code)
+        sys.exit(main(argv))
+    _kept = []
+    # And no collection before the exit either: the first one after the command would
+    # walk everything it loaded, all of it still young (made while collection was off).
+    gc.disable()
+    code = main(argv)
     try:
         sys.stdout.flush()
         sys.stderr.flush()

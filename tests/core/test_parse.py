@@ -238,16 +238,16 @@ def test_node_lines_follow_the_file():
 
 
 @pytest.mark.parametrize("fast", [True, False])
-def test_a_file_with_more_nodes_than_the_caches_keep_leaves_them_empty(monkeypatch, fast):
-    """What comes after a large file (the index, the search) reuses the memory of its
+def test_a_file_with_very_many_nodes_leaves_the_caches_empty(monkeypatch, fast):
+    """What comes after a very large file (the index, the search) reuses the memory of its
     lines, rather than asking for more while the caches still hold them."""
     from foon_tui import parse
 
-    monkeypatch.setattr(parse, "_CACHE_LIMIT", 5)
+    monkeypatch.setattr(parse, "_TRIM_AFTER_PARSE", 5)
     parse.clear_caches()
     text = "".join(f"//\nO\titem {k}\nS\tstate {k}\nM\tmix\nO\tdone {k}\n" for k in range(8))
     result = parse_text(text + "//\n" + ("" if fast else "junk\n"), "big.txt")
     assert len(result.subgraph.units) == 8
     assert len(parse._OBJECTS) == len(parse._STATES) == 0
     small = parse_text("//\nO\tsalt\nS\tdry\nM\tmix\nO\tdone\n//\n", "small.txt")
-    assert small.ok and len(parse._OBJECTS) == 2  # a file within the limit keeps its own
+    assert small.ok and len(parse._OBJECTS) == 2  # a smaller file's stay for the next
