@@ -431,6 +431,23 @@ def test_the_label_table_is_made_on_first_use_and_then_kept_up_to_date(read_firs
     assert sorted(n for ns in whole.by_label.values() for n in ns) == list(range(len(whole.views)))
 
 
+def test_views_are_made_from_the_identities_and_the_first_node_seen():
+    from foon_tui.search import view_of
+
+    units = units_of(SOUP)
+    prepared = PreparedFoon(UniversalIndex(units))
+    views = prepared.views
+    first: dict = {}  # identity -> the view of the first node with it, inputs then outputs
+    for u in units:
+        for o in (*u.inputs, *u.outputs):
+            first.setdefault(view_of(o).identity, view_of(o))
+    assert len(views) == len(prepared.identities) == len(first)
+    assert list(views) == list(first.values()) == views[:] and views == list(first.values())
+    assert [v.identity for v in views] == prepared.identities
+    assert views[-1] == list(first.values())[-1]
+    assert views == PreparedFoon(UniversalIndex(units)).views and views != views[:-1]
+
+
 def test_a_result_keeps_its_steps_after_the_foon_is_rebuilt():
     units = units_of(SOUP)
     index = UniversalIndex(units)
